@@ -1,0 +1,4 @@
+"""`python -m ridesim` is the `ridesim` command."""
+from ridesim.cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,181 @@
+"""The ``ridesim`` command: argument parsing, printing and files; no physics in here."""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from ridesim import __version__
+
+from ridesim.errors import UserError
+
+USER_ERRORS: tuple[type[BaseException], ...] = (UserError, OSError)
+
+
+def _vehicle(args):
+    from ridesim import vehicle
+
+    return vehicle.load(args.vehicle)
+
+
+def _travel(spec: str) -> np.ndarray:
+    try:
+        lo, hi, n = spec.split(":")
+        lo, hi, n = float(lo), float(hi), int(n)
+    except ValueError:
+        raise UserError(f"--travel: found {spec!r}, expected MIN:MAX:N in mm, e.g. -80:80:41") from None
+    if not (np.isfinite(lo) and np.isfinite(hi)) or hi <= lo or n < 2:
+        raise UserError(f"--travel: found {spec!r}, expected MIN < MAX and N >= 2")
+    return np.linspace(lo, hi, n)
+
+
+def _emit_json(obj) -> None:
+    sys.stdout.write(json.dumps(obj, allow_nan=False) + "\n")
+
+
+def _nullable(x: float):
+    return None if not np.isfinite(x) else float(x)
+
+
+# --- commands --------------------------------------------------------------------------
+def cmd_kinematics(args) -> int:
+    from ridesim import kinematics_report
+
+    v = _vehicle(args)
+    travel = _travel(args.travel)
+    axles = ("front", "rear") if args.axle == "both" else (args.axle,)
+    results = {a: v.axle(a).corner().curves(travel) for a in axles}
+    if args.output:
+        kinematics_report.write_csv(args.output, results)
+    if args.plot:
+        kinematics_report.plot(args.plot, v, results)
+    if args.json:
+        payload = [kinematics_report.as_json(a, results[a]) for a in axles]
+        _emit_json(payload[0] if len(payload) == 1 else {"axles": payload})
+    else:
+        for a in axles:
+            print(kinematics_report.table(a, results[a]))
+    return 0
+
+
+def cmd_hardpoints(args) -> int:
+    v = _vehicle(args)
+    axles = ("front", "rear") if args.axle == "both" else (args.axle,)
+    rows = []
+    for a in axles:
+        ax = v.axle(a)
+        dps = {name: i for i, name in enumerate(ax.template.dp_points(ax.dp_set))}
+        for name in ax.template.names + ("tyre_contact",):
+            x = ax.hardpoints[name]
+            dp = f"DP{3 * dps[name] + 1}-{3 * dps[name] + 3}" if name in dps else "-"
+            label = ax.template.hardpoint(name).label if name in ax.template.names else "tyre contact point"
+            rows.append((a, name, label, *x, dp))
+    if args.json:
+        _emit_json({"hardpoints": [dict(zip(("axle", "name", "label", "x_mm", "y_mm", "z_mm", "dps"), r))
+                                   for r in rows]})
+        return 0
+    print(f"{'axle':6} {'hardpoint':22} {'X mm':>8} {'Y mm':>8} {'Z mm':>8}  {'DPs':9} description")
+    for a, name, label, x, y, z, dp in rows:
+        print(f"{a:6} {name:22} {x:8.1f} {y:8.1f} {z:8.1f}  {dp:9} {label}")
+    return 0
+
+
+def cmd_index(args) -> int:
+    from ridesim.performance import performance_index
+
+    v = _vehicle(args)
+    axles = ("front", "rear") if args.axle == "both" else (args.axle,)
+    out = [{"axle": a, "index": performance_index(v.axle(a))} for a in axles]
+    if args.json:
+        _emit_json(out[0] if len(out) == 1 else {"axles": out})
+        return 0
+    for o in out:
+        print(f"{o['axle']} axle, performance index (Eq. 5, 0 = on target):")
+        for fr, val in o["index"].items():
+            print(f"  {fr:18} {val:10.4f}")
+    return 0
+
+
+def cmd_vehicle(args) -> int:
+    from ridesim import files, vehicle
+
+    if args.action == "export":
+        v = vehicle.load(args.vehicle)
+        files.write_text(args.file, vehicle.export_text(v))
+        print(f"wrote {args.file} ({v.name})", file=sys.stderr)
+        return 0
+    v = vehicle.load(args.file)
+    print(f"{args.file}: OK: vehicle {v.name!r}, front {v.axle('front').template.title}, "
+          f"rear {v.axle('rear').template.title}")
+    return 0
+
+
+# --- parser ----------------------------------------------------------------------------
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="ridesim", description="Full-vehicle ride simulation and "
+                                "axiomatic suspension design on MuJoCo.")
+    p.add_argument("--version", action="version", version=f"ridesim {__version__}")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    def add(name, func, help_):
+        sp = sub.add_parser(name, help=help_, description=help_)
+        sp.add_argument("--vehicle", metavar="FILE", help="vehicle file (TOML); default: built-in paper sedan")
+        sp.set_defaults(func=func)
+        return sp
+
+    k = add("kinematics", cmd_kinematics, "SDF curves (toe, camber, ...) against wheel travel")
+    k.add_argument("--axle", choices=("front", "rear", "both"), default="both")
+    k.add_argument("--travel", default="-80:80:41", metavar="MIN:MAX:N", help="wheel travel grid, mm")
+    k.add_argument("-o", "--output", metavar="FILE.csv", help="write the curves as CSV")
+    k.add_argument("--plot", metavar="FILE.png", help="write a figure, one panel per SDF")
+    k.add_argument("--json", action="store_true", help="print JSON on stdout")
+
+    h = add("hardpoints", cmd_hardpoints, "the hardpoint table with DP numbers")
+    h.add_argument("--axle", choices=("front", "rear", "both"), default="both")
+    h.add_argument("--json", action="store_true")
+
+    i = add("index", cmd_index, "performance index (Eq. 5) of each FR against the targets")
+    i.add_argument("--axle", choices=("front", "rear", "both"), default="both")
+    i.add_argument("--json", action="store_true")
+
+    vh = sub.add_parser("vehicle", help="export or check a vehicle file")
+    vsub = vh.add_subparsers(dest="action", required=True)
+    ve = vsub.add_parser("export", help="write the vehicle (default: built-in) as TOML")
+    ve.add_argument("file")
+    ve.add_argument("--vehicle", metavar="FILE")
+    vc = vsub.add_parser("check", help="validate a vehicle file")
+    vc.add_argument("file")
+    vh.set_defaults(func=cmd_vehicle)
+    return p
+
+
+RANGE_OPTIONS = ("--travel",)  # values like -80:80:41 that argparse would take for an option
+
+
+def _join_range_values(argv: list[str]) -> list[str]:
+    out, i = [], 0
+    while i < len(argv):
+        if argv[i] in RANGE_OPTIONS and i + 1 < len(argv) and argv[i + 1].startswith("-"):
+            out.append(f"{argv[i]}={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(argv[i])
+        i += 1
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = _join_range_values(list(sys.argv[1:] if argv is None else argv))
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except KeyboardInterrupt:
+        print("ridesim: interrupted", file=sys.stderr)
+        return 130
+    except USER_ERRORS as e:
+        msg = " ".join(str(e).split())
+        print(f"ridesim: error: {msg}", file=sys.stderr)
+        return 2

@@ -1,0 +1,383 @@
+"""Vehicle file (TOML) -> validated, immutable ``Vehicle``; the built-in paper sedan.
+
+Units are in the key names (mm, kg, deg, N/mm, N s/m, kg m^2). Every error names the
+file, the key path, what was found and what was expected, as one ``VehicleError``.
+Conversion to SI happens in one place only: :func:`si` (used by the MJCF builder).
+"""
+from __future__ import annotations
+
+import difflib
+import math
+import tomllib
+from dataclasses import dataclass, field, replace
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ridesim.errors import UserError
+from ridesim.kinematics import AssemblyError, Linkage
+from ridesim.sdf import SDF_NAMES, Corner, spin_axis_from_alignment
+from ridesim.templates import TEMPLATES, Template
+
+BUILTIN_NAME = "paper-sedan"
+SENSOR_NAMES = ("driver", "floor", "steering", "vip", "passenger")
+MODE_TARGETS = ("test", "paper_model")
+MM = 1e-3  # the one mm -> m factor
+
+
+def si(mm):
+    """mm (scalar or array) -> m."""
+    return np.asarray(mm, dtype=float) * MM
+
+
+class VehicleError(UserError):
+    """A vehicle file that cannot be used; the message says where and why."""
+
+
+@dataclass(frozen=True)
+class Spring:
+    rate_n_per_mm: float
+    damping_ns_per_m: float
+    preload_n: float | None = None  # None: set so the wheel sits at zero stroke statically
+
+
+@dataclass(frozen=True)
+class Tyre:
+    free_radius_mm: float
+    stiffness_n_per_mm: float
+    damping_ns_per_m: float
+    width_mm: float
+
+
+@dataclass(frozen=True)
+class Targets:
+    """Desired curves (Eq. 5): values at ``travel_mm``, linear in between."""
+
+    travel_mm: tuple[float, ...]
+    curves: dict[str, tuple[float, ...]]  # FR name -> values
+
+    def at(self, fr: str, travel) -> np.ndarray:
+        return np.interp(np.asarray(travel, float), self.travel_mm, self.curves[fr])
+
+
+@dataclass(frozen=True)
+class Axle:
+    position: str  # 'front' | 'rear'
+    template: Template
+    hardpoints: dict[str, tuple[float, float, float]]  # right corner, mm
+    static_toe_deg: float
+    static_camber_deg: float
+    dp_set: str
+    masses: dict[str, Any]
+    spring: Spring
+    tyre: Tyre
+    targets: Targets
+
+    @property
+    def frs(self) -> tuple[str, ...]:
+        """The SDF functional requirements of this axle (paper Table 7)."""
+        return SDF_NAMES if self.template.steering_axis is not None else SDF_NAMES[:3]
+
+    @property
+    def design_radius_mm(self) -> float:
+        """Design height of the wheel centre above the tyre contact point."""
+        return self.hardpoints["wheel_centre"][2] - self.hardpoints["tyre_contact"][2]
+
+    def corner(self) -> Corner:
+        hp = {k: np.array(v) for k, v in self.hardpoints.items() if k != "tyre_contact"}
+        return Corner(
+            Linkage(self.template, hp),
+            self.position,
+            spin_axis_from_alignment(self.static_toe_deg, self.static_camber_deg),
+            self.design_radius_mm,
+        )
+
+    def with_hardpoints(self, changes: dict[str, tuple[float, float, float]]) -> "Axle":
+        hp = dict(self.hardpoints)
+        hp.update(changes)
+        return replace(self, hardpoints=hp)
+
+
+@dataclass(frozen=True)
+class Vehicle:
+    name: str
+    body: dict[str, Any]
+    axles: dict[str, Axle]
+    sensors: dict[str, tuple[float, float, float]]
+    source: str = field(default="", compare=False)  # TOML text it was read from, if any
+
+    def axle(self, position: str) -> Axle:
+        return self.axles[position]
+
+    def with_axle(self, axle: Axle) -> "Vehicle":
+        axles = dict(self.axles)
+        axles[axle.position] = axle
+        return replace(self, axles=axles, source="")
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data in the vehicle-file layout (for TOML export)."""
+        out: dict[str, Any] = {"name": self.name, "body": _plain(self.body), "axles": {}}
+        for pos, ax in self.axles.items():
+            tg = {"travel_mm": list(ax.targets.travel_mm)}
+            tg.update({f"{k}_{_FR_UNIT[k]}": list(v) for k, v in ax.targets.curves.items()})
+            spring = {"rate_n_per_mm": ax.spring.rate_n_per_mm, "damping_ns_per_m": ax.spring.damping_ns_per_m}
+            if ax.spring.preload_n is not None:
+                spring["preload_n"] = ax.spring.preload_n
+            out["axles"][pos] = {
+                "suspension": ax.template.name,
+                "static_toe_deg": ax.static_toe_deg,
+                "static_camber_deg": ax.static_camber_deg,
+                "dp_set": ax.dp_set,
+                "hardpoints": {k: list(v) for k, v in ax.hardpoints.items()},
+                "masses": _plain(ax.masses),
+                "spring": spring,
+                "tyre": _plain(ax.tyre.__dict__),
+                "targets": tg,
+            }
+        out["sensors"] = {f"{k}_mm": list(v) for k, v in self.sensors.items()}
+        return out
+
+    def to_toml(self) -> str:
+        import tomli_w
+
+        return tomli_w.dumps(self.to_dict())
+
+
+def _plain(d: dict[str, Any]) -> dict[str, Any]:
+    return {k: (list(v) if isinstance(v, tuple) else _plain(v) if isinstance(v, dict) else v) for k, v in d.items()}
+
+
+_FR_UNIT = {"toe": "deg", "camber": "deg", "wheelbase_change": "mm", "kingpin_offset": "mm", "caster": "deg"}
+
+
+# --- reading and validation ------------------------------------------------------------
+class _Reader:
+    """Walks a parsed TOML document and raises VehicleError with file and key path."""
+
+    def __init__(self, origin: str):
+        self.origin = origin
+
+    def fail(self, path: str, found: Any, expected: str) -> VehicleError:
+        return VehicleError(f"{self.origin}: {path}: found {found!r}, expected {expected}")
+
+    def table(self, d: Any, path: str, required: tuple[str, ...], optional: tuple[str, ...] = ()) -> dict:
+        if not isinstance(d, dict):
+            raise self.fail(path, d, "a table")
+        allowed = required + optional
+        for key in d:
+            if key not in allowed:
+                close = difflib.get_close_matches(key, allowed, n=1)
+                hint = f" (did you mean '{close[0]}'?)" if close else ""
+                raise VehicleError(
+                    f"{self.origin}: {_join(path, key)}: unknown key{hint}; expected one of {', '.join(allowed)}"
+                )
+        for key in required:
+            if key not in d:
+                raise VehicleError(f"{self.origin}: {_join(path, key)}: missing; expected {_describe(key)}")
+        return d
+
+    def number(self, d: dict, key: str, path: str, lo: float | None = None, hi: float | None = None,
+               strict_lo: bool = False) -> float:
+        v = d[key]
+        p = _join(path, key)
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            raise self.fail(p, v, "a number")
+        v = float(v)
+        if not math.isfinite(v):
+            raise self.fail(p, v, "a finite number")
+        if lo is not None and (v <= lo if strict_lo else v < lo):
+            raise self.fail(p, v, f"a number {'>' if strict_lo else '>='} {lo:g}")
+        if hi is not None and v > hi:
+            raise self.fail(p, v, f"a number <= {hi:g}")
+        return v
+
+    def vector(self, d: dict, key: str, path: str, n: int = 3, positive: bool = False,
+               limit: float = 1e5) -> tuple[float, ...]:
+        v = d[key]
+        p = _join(path, key)
+        if not isinstance(v, list) or len(v) != n:
+            raise self.fail(p, v, f"a list of {n} numbers")
+        out = []
+        for x in v:
+            if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(float(x)):
+                raise self.fail(p, v, f"a list of {n} finite numbers")
+            if positive and x <= 0:
+                raise self.fail(p, v, f"{n} positive numbers")
+            if abs(x) > limit:
+                raise self.fail(p, v, f"values within +-{limit:g}")
+            out.append(float(x))
+        return tuple(out)
+
+    def choice(self, d: dict, key: str, path: str, choices: tuple[str, ...]) -> str:
+        v = d[key]
+        if v not in choices:
+            raise self.fail(_join(path, key), v, "one of " + ", ".join(repr(c) for c in choices))
+        return v
+
+
+def _join(path: str, key: str) -> str:
+    return f"{path}.{key}" if path else key
+
+
+def _describe(key: str) -> str:
+    if key.endswith("_mm") and key not in ("travel_mm",):
+        return "a value in mm"
+    return {"hardpoints": "a table of hardpoints", "suspension": "a suspension type"}.get(key, "a value")
+
+
+def load(path: str | Path | None = None) -> Vehicle:
+    """Read and validate a vehicle file; None gives the built-in paper sedan."""
+    if path is None:
+        text = resources.files("ridesim").joinpath("data/paper_sedan.toml").read_text()
+        return parse(text, f"<built-in {BUILTIN_NAME}>")
+    p = Path(path)
+    try:
+        text = p.read_text()
+    except OSError as e:
+        raise VehicleError(f"{p}: cannot read the vehicle file ({e.strerror})") from None
+    return parse(text, str(p))
+
+
+def parse(text: str, origin: str = "<vehicle>") -> Vehicle:
+    """Parse TOML text into a validated Vehicle (``origin`` names it in errors)."""
+    try:
+        doc = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise VehicleError(f"{origin}: TOML syntax error: {e}") from None
+    rd = _Reader(origin)
+    rd.table(doc, "", ("name", "body", "axles", "sensors"))
+    name = doc["name"]
+    if not isinstance(name, str) or not name.strip():
+        raise rd.fail("name", name, "a non-empty string")
+    body = _body(rd, doc["body"])
+    axles_doc = rd.table(doc["axles"], "axles", ("front", "rear"))
+    axles = {pos: _axle(rd, axles_doc[pos], f"axles.{pos}", pos) for pos in ("front", "rear")}
+    sens = rd.table(doc["sensors"], "sensors", tuple(f"{s}_mm" for s in SENSOR_NAMES))
+    sensors = {s: rd.vector(sens, f"{s}_mm", "sensors") for s in SENSOR_NAMES}
+    vehicle = Vehicle(name.strip(), body, axles, sensors, source=text)
+    _check_assembly(origin, vehicle)
+    return vehicle
+
+
+def _body(rd: _Reader, d: Any) -> dict[str, Any]:
+    rd.table(d, "body", ("mass_kg", "cg_mm", "inertia_kgm2", "flex"))
+    flex = rd.table(d["flex"], "body.flex", ("target", "damping_ratio"))
+    return {
+        "mass_kg": rd.number(d, "mass_kg", "body", lo=50.0, hi=50000.0),
+        "cg_mm": rd.vector(d, "cg_mm", "body"),
+        "inertia_kgm2": rd.vector(d, "inertia_kgm2", "body", positive=True),
+        "flex": {
+            "target": rd.choice(flex, "target", "body.flex", MODE_TARGETS),
+            "damping_ratio": rd.number(flex, "damping_ratio", "body.flex", lo=0.0, hi=0.5),
+        },
+    }
+
+
+_MASS_KEYS = {
+    "mcpherson": ("carrier_kg", "wheel_kg", "lower_arm_kg", "carrier_inertia_kgm2", "wheel_inertia_kgm2",
+                  "lower_arm_inertia_kgm2"),
+    "five_link": ("carrier_kg", "wheel_kg", "carrier_inertia_kgm2", "wheel_inertia_kgm2"),
+}
+
+
+def _axle(rd: _Reader, d: Any, path: str, position: str) -> Axle:
+    rd.table(d, path, ("suspension", "hardpoints", "masses", "spring", "tyre", "targets"),
+             ("static_toe_deg", "static_camber_deg", "dp_set"))
+    kind = rd.choice(d, "suspension", path, tuple(TEMPLATES))
+    tpl = TEMPLATES[kind]
+    names = tpl.names + ("tyre_contact",)
+    hp_doc = rd.table(d["hardpoints"], f"{path}.hardpoints", names)
+    hps = {n: rd.vector(hp_doc, n, f"{path}.hardpoints") for n in names}
+    for n in names:
+        if hps[n][1] <= 0:
+            raise rd.fail(f"{path}.hardpoints.{n}", list(hps[n]), "the right corner (y > 0 mm)")
+    _check_geometry(rd, tpl, hps, f"{path}.hardpoints")
+    toe = rd.number(d, "static_toe_deg", path, lo=-10, hi=10) if "static_toe_deg" in d else 0.0
+    camber = rd.number(d, "static_camber_deg", path, lo=-10, hi=10) if "static_camber_deg" in d else 0.0
+    dp_set = rd.choice(d, "dp_set", path, ("paper", "all")) if "dp_set" in d else "paper"
+    mk = _MASS_KEYS[kind]
+    m_doc = rd.table(d["masses"], f"{path}.masses", mk)
+    masses: dict[str, Any] = {}
+    for k in mk:
+        if k.endswith("_kgm2"):
+            masses[k] = rd.vector(m_doc, k, f"{path}.masses", positive=True)
+        else:
+            masses[k] = rd.number(m_doc, k, f"{path}.masses", lo=0.0, hi=1000.0, strict_lo=True)
+    s_doc = rd.table(d["spring"], f"{path}.spring", ("rate_n_per_mm", "damping_ns_per_m"), ("preload_n",))
+    spring = Spring(
+        rd.number(s_doc, "rate_n_per_mm", f"{path}.spring", lo=0.0, hi=1e4, strict_lo=True),
+        rd.number(s_doc, "damping_ns_per_m", f"{path}.spring", lo=0.0, hi=1e6),
+        rd.number(s_doc, "preload_n", f"{path}.spring", lo=0.0, hi=1e6) if "preload_n" in s_doc else None,
+    )
+    t_doc = rd.table(d["tyre"], f"{path}.tyre", ("free_radius_mm", "stiffness_n_per_mm", "damping_ns_per_m",
+                                                "width_mm"))
+    tp = f"{path}.tyre"
+    tyre = Tyre(
+        rd.number(t_doc, "free_radius_mm", tp, lo=100.0, hi=1500.0),
+        rd.number(t_doc, "stiffness_n_per_mm", tp, lo=0.0, hi=1e4, strict_lo=True),
+        rd.number(t_doc, "damping_ns_per_m", tp, lo=0.0, hi=1e5),
+        rd.number(t_doc, "width_mm", tp, lo=0.0, hi=1000.0, strict_lo=True),
+    )
+    ax_frs = SDF_NAMES if tpl.steering_axis is not None else SDF_NAMES[:3]
+    targets = _targets(rd, d["targets"], f"{path}.targets", ax_frs)
+    return Axle(position, tpl, hps, toe, camber, dp_set, masses, spring, tyre, targets)
+
+
+def _targets(rd: _Reader, d: Any, path: str, frs: tuple[str, ...]) -> Targets:
+    keys = tuple(f"{fr}_{_FR_UNIT[fr]}" for fr in frs)
+    rd.table(d, path, ("travel_mm",) + keys)
+    travel = d["travel_mm"]
+    if not isinstance(travel, list) or len(travel) < 2:
+        raise rd.fail(f"{path}.travel_mm", travel, "a list of at least 2 strokes in mm")
+    tr = rd.vector(d, "travel_mm", path, n=len(travel), limit=500.0)
+    if any(b <= a for a, b in zip(tr, tr[1:])):
+        raise rd.fail(f"{path}.travel_mm", list(tr), "strictly increasing strokes")
+    curves = {}
+    for fr, key in zip(frs, keys):
+        curves[fr] = rd.vector(d, key, path, n=len(tr), limit=1e4)
+    return Targets(tr, curves)
+
+
+def _check_geometry(rd: _Reader, tpl: Template, hps: dict, path: str) -> None:
+    """Zero-length links, coincident bush axis points, a tyre below the wheel centre."""
+    for j in tpl.joints:
+        pts = [np.array(hps[p]) for p in j.points]
+        if j.kind == "SR":
+            if np.linalg.norm(pts[2] - pts[1]) < 1.0:
+                raise VehicleError(f"{rd.origin}: {path}.{j.points[2]}: bush axis points of the {j.label} "
+                                   f"coincide with {j.points[1]} ({list(hps[j.points[2]])}); expected two "
+                                   f"distinct points (>= 1 mm apart)")
+            h = (pts[2] - pts[1]) / np.linalg.norm(pts[2] - pts[1])
+            arm = pts[0] - pts[1]
+            if np.linalg.norm(arm - h * (arm @ h)) < 1.0:
+                raise VehicleError(f"{rd.origin}: {path}.{j.points[0]}: the {j.label} ball joint lies on its "
+                                   f"bush axis; expected an arm length >= 1 mm")
+        elif np.linalg.norm(pts[1] - pts[0]) < 1.0:
+            raise VehicleError(f"{rd.origin}: {path}.{j.points[1]}: the {j.label} has zero length "
+                               f"({list(hps[j.points[0]])} to {list(hps[j.points[1]])}); expected >= 1 mm")
+    radius = hps["wheel_centre"][2] - hps["tyre_contact"][2]
+    if radius < 100.0:
+        raise rd.fail(f"{path}.tyre_contact", list(hps["tyre_contact"]),
+                      "a contact point >= 100 mm below the wheel centre (the wheel radius)")
+
+
+def _check_assembly(origin: str, v: Vehicle) -> None:
+    """The linkage must be non-singular at design and assemble over +-20 mm."""
+    for pos, ax in v.axles.items():
+        corner = ax.corner()
+        lk = corner.linkage
+        _, jac = lk.residuals(lk.design_poses(np.zeros(1)))
+        if np.linalg.cond(jac[0]) > 1e10:
+            raise VehicleError(f"{origin}: axles.{pos}.hardpoints: the {ax.template.title} linkage is singular "
+                               "at the design position (its joints do not fix the carrier for a given stroke)")
+        try:
+            lk.solve(np.array([-20.0, 20.0]))
+        except AssemblyError as e:
+            raise VehicleError(f"{origin}: axles.{pos}.hardpoints: {e}") from None
+
+
+def export_text(v: Vehicle) -> str:
+    """TOML text of a vehicle: its own source (comments kept) when unmodified."""
+    return v.source if v.source else v.to_toml()
