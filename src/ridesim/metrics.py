@@ -166,9 +166,9 @@ def rmsi_mean(t, x, window=None, dT: float = 0.04) -> float:
     the whole record. RMSI near the window edges uses data outside the window
     where the record has it.
     """
-    values = rmsi(t, x, dT)
-    t, _, h = _check_signal(t, x)
-    return float(np.mean(values[_window_mask(t, h, window)]))
+    t, x, h = _check_signal(t, x)
+    mask = _window_mask(t, h, window)
+    return float(np.mean(rmsi(t, x, dT)[mask]))
 
 
 # ---------------------------------------------------------------------------
@@ -223,10 +223,12 @@ def _lookup(name: str) -> _WeightingParameters:
 def _sections(name: str) -> list[tuple[np.ndarray, np.ndarray]]:
     """Cascade of analogue sections (b, a) in s, highest power first.
 
+    H = K Hh Hl Ht Hs with w = 2 pi f and
     Hh = s^2/(s^2 + w1 s/Q1 + w1^2), Hl = w2^2/(s^2 + w2 s/Q1 + w2^2),
-    Ht = K (1 + s/w3)/(1 + s/(Q4 w4) + s^2/w4^2),
-    Hs = (1 + s/(Q5 w5) + s^2/w5^2)/(1 + s/(Q6 w6) + s^2/w6^2) (w5/w6)^2,
-    with w = 2 pi f; Ht and Hs are written here with monic denominators.
+    Ht = (1 + s/w3)/(1 + s/(Q4 w4) + s^2/w4^2),
+    Hs = (1 + s/(Q5 w5) + s^2/w5^2)/(1 + s/(Q6 w6) + s^2/w6^2) (w5/w6)^2.
+    Ht and Hs are written with monic denominators, K is carried by Hl, and a
+    stage whose corner frequencies are infinite is omitted (unity).
     """
     p = _lookup(name)
     w1, w2, w3, w4, w5, w6 = (2.0 * math.pi * f for f in (p.f1, p.f2, p.f3, p.f4, p.f5, p.f6))
