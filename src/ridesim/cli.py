@@ -113,6 +113,47 @@ def cmd_vehicle(args) -> int:
     return 0
 
 
+def cmd_generate(args) -> int:
+    from ridesim.mjcf import vehicle_model
+
+    v = _vehicle(args)
+    vm = vehicle_model.build_vehicle_model(v)
+    path = vehicle_model.write(vm, args.output)
+    info = vm.summary()
+    if args.json:
+        _emit_json({"xml": str(path), **info})
+        return 0
+    print(f"wrote {path}")
+    print(f"  bodies {info['bodies']}, DOF {info['dof']}, equality constraints {info['equalities']} "
+          f"({info['equality_rows']} rows), total mass {info['total_mass_kg']:.1f} kg, "
+          f"CG height {info['cg_height_mm']:.0f} mm, timestep {info['timestep_s'] * 1e3:g} ms")
+    print(f"  {'corner':6} {'tyre load N':>12} {'spring preload N':>17} {'static stroke mm':>17} "
+          f"{'wheel centre height mm':>23}")
+    for c in info["corner_loads_n"]:
+        print(f"  {c:6} {info['corner_loads_n'][c]:12.0f} {info['spring_preloads_n'][c]:17.0f} "
+              f"{info['static_strokes_mm'][c]:17.2f} {info['wheel_centre_height_mm'][c]:23.1f}")
+    return 0
+
+
+def cmd_modal(args) -> int:
+    from ridesim import modal
+
+    modes = modal.body_modes(_vehicle(args))
+    if args.json:
+        _emit_json({"modes": [{"mode": m.mode, "shape": m.shape, "test_hz": m.test_hz,
+                               "paper_model_hz": m.paper_model_hz, "model_hz": m.model_hz, "mac": m.mac}
+                              for m in modes]})
+        return 0
+    print("Free-free body modes of the generated model (cf. paper Table 14)")
+    print(f"{'mode':>4}  {'shape (MAC)':24} {'test Hz':>8} {'paper Hz':>9} {'ridesim Hz':>11} "
+          f"{'vs test':>8} {'vs paper':>9}")
+    for m in modes:
+        print(f"{m.mode:4d}  {m.shape + f' ({m.mac:.3f})':24} {m.test_hz:8.2f} {m.paper_model_hz:9.2f} "
+              f"{m.model_hz:11.2f} {100 * (m.model_hz / m.test_hz - 1):+7.2f}% "
+              f"{100 * (m.model_hz / m.paper_model_hz - 1):+8.2f}%")
+    return 0
+
+
 # --- parser ----------------------------------------------------------------------------
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="ridesim", description="Full-vehicle ride simulation and "
@@ -140,6 +181,13 @@ def build_parser() -> argparse.ArgumentParser:
     i = add("index", cmd_index, "performance index (Eq. 5) of each FR against the targets")
     i.add_argument("--axle", choices=("front", "rear", "both"), default="both")
     i.add_argument("--json", action="store_true")
+
+    g = add("generate", cmd_generate, "write the vehicle's MJCF (settled at static equilibrium) and assets")
+    g.add_argument("-o", "--output", default="mjcf", metavar="DIR", help="output folder (default: mjcf)")
+    g.add_argument("--json", action="store_true")
+
+    mo = add("modal", cmd_modal, "free-free modes of the generated body against Table 14")
+    mo.add_argument("--json", action="store_true")
 
     vh = sub.add_parser("vehicle", help="export or check a vehicle file")
     vsub = vh.add_subparsers(dest="action", required=True)

@@ -1,0 +1,608 @@
+<mujoco model="paper-sedan">
+  <compiler angle="radian" meshdir="assets" inertiafromgeom="false"/>
+
+  <option timestep="0.0005" tolerance="1e-10" integrator="implicitfast" iterations="50"/>
+
+  <size nkey="1"/>
+
+  <statistic extent="4" center="3 0 0.5"/>
+
+  <visual>
+    <global offwidth="1920" offheight="1080"/>
+  </visual>
+
+  <asset>
+    <texture type="2d" colorspace="auto" name="grid" builtin="checker" rgb1="0.32 0.32 0.34" rgb2="0.28 0.28 0.3" width="512" height="512"/>
+    <material name="asphalt" texture="grid" texrepeat="40 40"/>
+    <mesh name="body_shell" content_type="model/stl" file="body_shell.stl"/>
+    <mesh name="tyre_front" content_type="model/stl" file="tyre_341x205.stl"/>
+    <mesh name="tyre_rear" content_type="model/stl" file="tyre_312x205.stl"/>
+  </asset>
+
+  <worldbody>
+    <geom name="road" size="200 10 0.1" type="plane" conaffinity="0" condim="1" solref="0.001" solimp="0.99 0.999" material="asphalt"/>
+    <light name="sun" castshadow="false" pos="0 0 20" dir="0.282216 0.188144 -0.940721" type="directional"/>
+    <body name="chassis" pos="0 0 0.0559054" quat="0.999994 0 -0.00333328 0">
+      <inertial pos="2.99817 0.0207754 0.562079" quat="0.0210222 0.726727 0.0116952 0.686505" mass="748" diaginertia="1168.45 1071.42 354.661"/>
+      <joint name="chassis_free" type="free"/>
+      <geom name="body_shell" pos="-2.57572e-14 0 -3.77476e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.75 0.12 0.1 0.35" mesh="body_shell"/>
+      <site name="chassis_cg" size="0.02" pos="2.856 0 0.48"/>
+      <camera name="side" quat="0.707107 0.707107 0 0" pos="2.856 -6.5 0.78" mode="trackcom"/>
+      <camera name="three_quarter" quat="0.752473 0.536039 -0.222035 -0.311684" pos="-1.644 -4.5 2.68" mode="trackcom"/>
+      <body name="lump_front_left_mount" pos="1.87875 -0.41125 0.3365">
+        <inertial pos="0 0 0" mass="45" diaginertia="0.001 0.001 0.001"/>
+        <joint name="flex_front_left_mount" type="slide"/>
+        <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
+        <site name="tie_rod_inner_fl" size="0.008" pos="0.03625 0.08125 -0.0725"/>
+        <body name="strut_rod_fl" pos="-0.12275 -0.17075 0.4505">
+          <inertial pos="-0.00904056 -0.0129151 -0.149169" mass="1.6" diaginertia="0.01 0.01 0.002"/>
+          <joint name="strut_top_fl" type="ball"/>
+          <geom size="0.012 0.125" pos="-0.0075338 -0.0107626 -0.124308" quat="0.998614 -0.04311 0.030177 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.8 0.8 0.85 1"/>
+          <body name="carrier_fl" pos="-0.032 -0.19 -0.531">
+            <inertial pos="0 0 0" mass="14.4" diaginertia="0.12 0.12 0.06"/>
+            <joint name="strut_fl" type="slide" stiffness="28000" springref="-0.135435" damping="2800" pos="0.004 0.15 0.069" axis="0.0602704 0.0861006 0.994462"/>
+            <geom size="0.025 0.15" pos="0.0130406 0.162915 0.218169" quat="0.0526225 0.818097 -0.572668 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.3 0.3 0.35 1"/>
+            <site name="lower_ball_joint_fl" size="0.008" pos="-0.008 0.034 -0.121"/>
+            <site name="tie_rod_outer_fl" size="0.008" pos="0.131 0.069 0.009"/>
+            <body name="wheel_fl">
+              <inertial pos="0 0 0" mass="19" diaginertia="0.55 0.85 0.55"/>
+              <joint name="wheel_spin_fl" axis="0 -1 0"/>
+              <geom name="tyre_shape_fl" quat="0 1 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.08 0.08 1" mesh="tyre_front"/>
+              <site name="wheel_centre_fl" size="0.01"/>
+            </body>
+            <body name="tyre_fl" pos="0 0 -0.3234">
+              <inertial pos="0 0 0" mass="0.25" diaginertia="0.0001 0.0001 0.0001"/>
+              <joint name="tyre_fl" type="slide" stiffness="200000" springref="-0.0201167" damping="150"/>
+              <geom name="follower_fl" size="0.004" pos="0 0 0.004" contype="0" condim="1" group="2" solref="0.001" solimp="0.99 0.999" rgba="0.9 0.2 0.2 1"/>
+            </body>
+          </body>
+        </body>
+        <body name="lower_arm_fl" pos="-0.182375 0.0325347 -0.195467">
+          <inertial pos="0.00981232 -0.179642 -0.00301653" mass="3.5" diaginertia="0.02 0.02 0.03"/>
+          <joint name="lower_arm_fl" axis="0.998129 0.0540388 0.0286088"/>
+          <geom size="0.012 0.18319" pos="0.0441246 -0.177785 -0.00203305" quat="0.714785 -0.693059 0.0935534 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.2 0.2 0.25 1"/>
+          <geom size="0.012 0.262896" pos="0.201125 -0.169285 0.00246695" quat="0.718447 -0.502973 0.480471 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.2 0.2 0.25 1"/>
+          <site name="lower_ball_joint_arm_fl" size="0.008" pos="0.0196246 -0.359285 -0.00603305"/>
+        </body>
+      </body>
+      <body name="lump_rear_left_mount" pos="4.395 -0.433333 0.3935">
+        <inertial pos="0 0 0" mass="40" diaginertia="0.001 0.001 0.001"/>
+        <joint name="flex_rear_left_mount" type="slide"/>
+        <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
+        <site name="tie_rod_inner_rl" size="0.008" pos="0.11 0.110333 -0.2315"/>
+        <site name="lower_lateral_inner_rl" size="0.008" pos="-0.079 0.0543333 -0.1955"/>
+        <site name="lower_trailing_inner_rl" size="0.008" pos="-0.24 0.238333 -0.2075"/>
+        <site name="upper_lateral_inner_rl" size="0.008" pos="0.229 -0.108667 0.2415"/>
+        <site name="upper_trailing_inner_rl" size="0.008" pos="-0.045 -0.127667 0.2265"/>
+        <site name="spring_upper_rl" size="0.008" pos="0.025 -0.166667 0.1665"/>
+        <body name="carrier_rl" pos="0.026 -0.334667 -0.1835">
+          <inertial pos="0 0 0" mass="13" diaginertia="0.1 0.1 0.05"/>
+          <joint name="carrier_x_rl" type="slide" axis="1 0 0"/>
+          <joint name="carrier_y_rl" type="slide" axis="0 1 0"/>
+          <joint name="carrier_z_rl" type="slide"/>
+          <joint name="carrier_rot_rl" type="ball"/>
+          <site name="tie_rod_outer_rl" size="0.008" pos="0.084 0.044 -0.067"/>
+          <site name="lower_lateral_outer_rl" size="0.008" pos="-0.075 0.089 -0.02"/>
+          <site name="lower_trailing_outer_rl" size="0.008" pos="-0.034 0.058 -0.096"/>
+          <site name="upper_lateral_outer_rl" size="0.008" pos="0.013 0.003 0.434"/>
+          <site name="upper_trailing_outer_rl" size="0.008" pos="0.01 0.003 0.401"/>
+          <site name="spring_lower_rl" size="0.008" pos="-0.001 0.108 -0.05"/>
+          <body name="wheel_rl">
+            <inertial pos="0 0 0" mass="18" diaginertia="0.5 0.8 0.5"/>
+            <joint name="wheel_spin_rl" axis="0 -1 0"/>
+            <geom name="tyre_shape_rl" quat="0 1 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.08 0.08 1" mesh="tyre_rear"/>
+            <site name="wheel_centre_rl" size="0.01"/>
+          </body>
+          <body name="tyre_rl" pos="0 0 -0.2954">
+            <inertial pos="0 0 0" mass="0.25" diaginertia="0.0001 0.0001 0.0001"/>
+            <joint name="tyre_rl" type="slide" stiffness="200000" springref="-0.0147088" damping="150"/>
+            <geom name="follower_rl" size="0.004" pos="0 0 0.004" contype="0" condim="1" group="2" solref="0.001" solimp="0.99 0.999" rgba="0.9 0.2 0.2 1"/>
+          </body>
+        </body>
+      </body>
+      <body name="lump_front_left_end" pos="1.074 -0.55 0.25">
+        <inertial pos="0 0 0" mass="20" diaginertia="0.001 0.001 0.001"/>
+        <joint name="flex_front_left_end" type="slide"/>
+        <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
+      </body>
+      <body name="lump_rear_left_end" pos="5.171 -0.55 0.4">
+        <inertial pos="0 0 0" mass="20" diaginertia="0.001 0.001 0.001"/>
+        <joint name="flex_rear_left_end" type="slide"/>
+        <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
+      </body>
+      <body name="lump_front_right_mount" pos="1.87875 0.41125 0.3365">
+        <inertial pos="0 0 0" mass="45" diaginertia="0.001 0.001 0.001"/>
+        <joint name="flex_front_right_mount" type="slide"/>
+        <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
+        <site name="tie_rod_inner_fr" size="0.008" pos="0.03625 -0.08125 -0.0725"/>
+        <body name="strut_rod_fr" pos="-0.12275 0.17075 0.4505">
+          <inertial pos="-0.00904056 0.0129151 -0.149169" mass="1.6" diaginertia="0.01 0.01 0.002"/>
+          <joint name="strut_top_fr" type="ball"/>
+          <geom size="0.012 0.125" pos="-0.0075338 0.0107626 -0.124308" quat="0.998614 0.04311 0.030177 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.8 0.8 0.85 1"/>
+          <body name="carrier_fr" pos="-0.032 0.19 -0.531">
+            <inertial pos="0 0 0" mass="14.4" diaginertia="0.12 0.12 0.06"/>
+            <joint name="strut_fr" type="slide" stiffness="28000" springref="-0.135456" damping="2800" pos="0.004 -0.15 0.069" axis="0.0602704 -0.0861006 0.994462"/>
+            <geom size="0.025 0.15" pos="0.0130406 -0.162915 0.218169" quat="0.0526225 -0.818097 -0.572668 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.3 0.3 0.35 1"/>
+            <site name="lower_ball_joint_fr" size="0.008" pos="-0.008 -0.034 -0.121"/>
+            <site name="tie_rod_outer_fr" size="0.008" pos="0.131 -0.069 0.009"/>
+            <body name="wheel_fr">
+              <inertial pos="0 0 0" mass="19" diaginertia="0.55 0.85 0.55"/>
+              <joint name="wheel_spin_fr" axis="0 1 0"/>
+              <geom name="tyre_shape_fr" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.08 0.08 1" mesh="tyre_front"/>
+              <site name="wheel_centre_fr" size="0.01"/>
+            </body>
+            <body name="tyre_fr" pos="0 0 -0.3234">
+              <inertial pos="0 0 0" mass="0.25" diaginertia="0.0001 0.0001 0.0001"/>
+              <joint name="tyre_fr" type="slide" stiffness="200000" springref="-0.0201167" damping="150"/>
+              <geom name="follower_fr" size="0.004" pos="0 0 0.004" contype="0" condim="1" group="2" solref="0.001" solimp="0.99 0.999" rgba="0.9 0.2 0.2 1"/>
+            </body>
+          </body>
+        </body>
+        <body name="lower_arm_fr" pos="-0.182375 -0.0325347 -0.195467">
+          <inertial pos="0.00981232 0.179642 -0.00301653" mass="3.5" diaginertia="0.02 0.02 0.03"/>
+          <joint name="lower_arm_fr" axis="0.998129 -0.0540388 0.0286088"/>
+          <geom size="0.012 0.18319" pos="0.0441246 0.177785 -0.00203305" quat="0.714785 0.693059 0.0935534 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.2 0.2 0.25 1"/>
+          <geom size="0.012 0.262896" pos="0.201125 0.169285 0.00246695" quat="0.718447 0.502973 0.480471 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.2 0.2 0.25 1"/>
+          <site name="lower_ball_joint_arm_fr" size="0.008" pos="0.0196246 0.359285 -0.00603305"/>
+        </body>
+      </body>
+      <body name="lump_rear_right_mount" pos="4.395 0.433333 0.3935">
+        <inertial pos="0 0 0" mass="40" diaginertia="0.001 0.001 0.001"/>
+        <joint name="flex_rear_right_mount" type="slide"/>
+        <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
+        <site name="tie_rod_inner_rr" size="0.008" pos="0.11 -0.110333 -0.2315"/>
+        <site name="lower_lateral_inner_rr" size="0.008" pos="-0.079 -0.0543333 -0.1955"/>
+        <site name="lower_trailing_inner_rr" size="0.008" pos="-0.24 -0.238333 -0.2075"/>
+        <site name="upper_lateral_inner_rr" size="0.008" pos="0.229 0.108667 0.2415"/>
+        <site name="upper_trailing_inner_rr" size="0.008" pos="-0.045 0.127667 0.2265"/>
+        <site name="spring_upper_rr" size="0.008" pos="0.025 0.166667 0.1665"/>
+        <body name="carrier_rr" pos="0.026 0.334667 -0.1835">
+          <inertial pos="0 0 0" mass="13" diaginertia="0.1 0.1 0.05"/>
+          <joint name="carrier_x_rr" type="slide" axis="1 0 0"/>
+          <joint name="carrier_y_rr" type="slide" axis="0 1 0"/>
+          <joint name="carrier_z_rr" type="slide"/>
+          <joint name="carrier_rot_rr" type="ball"/>
+          <site name="tie_rod_outer_rr" size="0.008" pos="0.084 -0.044 -0.067"/>
+          <site name="lower_lateral_outer_rr" size="0.008" pos="-0.075 -0.089 -0.02"/>
+          <site name="lower_trailing_outer_rr" size="0.008" pos="-0.034 -0.058 -0.096"/>
+          <site name="upper_lateral_outer_rr" size="0.008" pos="0.013 -0.003 0.434"/>
+          <site name="upper_trailing_outer_rr" size="0.008" pos="0.01 -0.003 0.401"/>
+          <site name="spring_lower_rr" size="0.008" pos="-0.001 -0.108 -0.05"/>
+          <body name="wheel_rr">
+            <inertial pos="0 0 0" mass="18" diaginertia="0.5 0.8 0.5"/>
+            <joint name="wheel_spin_rr" axis="0 1 0"/>
+            <geom name="tyre_shape_rr" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.08 0.08 1" mesh="tyre_rear"/>
+            <site name="wheel_centre_rr" size="0.01"/>
+          </body>
+          <body name="tyre_rr" pos="0 0 -0.2954">
+            <inertial pos="0 0 0" mass="0.25" diaginertia="0.0001 0.0001 0.0001"/>
+            <joint name="tyre_rr" type="slide" stiffness="200000" springref="-0.0147088" damping="150"/>
+            <geom name="follower_rr" size="0.004" pos="0 0 0.004" contype="0" condim="1" group="2" solref="0.001" solimp="0.99 0.999" rgba="0.9 0.2 0.2 1"/>
+          </body>
+        </body>
+      </body>
+      <body name="lump_front_right_end" pos="1.074 0.55 0.25">
+        <inertial pos="0 0 0" mass="20" diaginertia="0.001 0.001 0.001"/>
+        <joint name="flex_front_right_end" type="slide"/>
+        <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
+      </body>
+      <body name="lump_rear_right_end" pos="5.171 0.55 0.4">
+        <inertial pos="0 0 0" mass="20" diaginertia="0.001 0.001 0.001"/>
+        <joint name="flex_rear_right_end" type="slide"/>
+        <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
+      </body>
+      <body name="lump_engine" pos="1.574 0 0.35">
+        <inertial pos="0 0 0" mass="140" diaginertia="0.001 0.001 0.001"/>
+        <joint name="flex_engine" type="slide"/>
+        <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
+      </body>
+      <body name="lump_driver" pos="2.8 -0.37 0.43">
+        <inertial pos="0 0 0" mass="25" diaginertia="0.001 0.001 0.001"/>
+        <joint name="flex_driver" type="slide"/>
+        <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
+        <site name="sensor_driver" size="0.02" rgba="0.1 0.9 0.1 1"/>
+      </body>
+      <body name="lump_passenger" pos="2.8 0.37 0.43">
+        <inertial pos="0 0 0" mass="25" diaginertia="0.001 0.001 0.001"/>
+        <joint name="flex_passenger" type="slide"/>
+        <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
+        <site name="sensor_passenger" size="0.02" rgba="0.1 0.9 0.1 1"/>
+      </body>
+      <body name="lump_vip" pos="3.7 0.37 0.45">
+        <inertial pos="0 0 0" mass="25" diaginertia="0.001 0.001 0.001"/>
+        <joint name="flex_vip" type="slide"/>
+        <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
+        <site name="sensor_vip" size="0.02" rgba="0.1 0.9 0.1 1"/>
+      </body>
+      <body name="lump_rear_left_seat" pos="3.7 -0.37 0.45">
+        <inertial pos="0 0 0" mass="25" diaginertia="0.001 0.001 0.001"/>
+        <joint name="flex_rear_left_seat" type="slide"/>
+        <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
+      </body>
+      <body name="lump_floor" pos="2.3 -0.37 0.1">
+        <inertial pos="0 0 0" mass="30" diaginertia="0.001 0.001 0.001"/>
+        <joint name="flex_floor" type="slide"/>
+        <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
+        <site name="sensor_floor" size="0.02" rgba="0.1 0.9 0.1 1"/>
+      </body>
+      <body name="lump_steering" pos="2.35 -0.37 0.85">
+        <inertial pos="0 0 0" mass="12" diaginertia="0.001 0.001 0.001"/>
+        <joint name="flex_steering" type="slide"/>
+        <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
+        <site name="sensor_steering" size="0.02" rgba="0.1 0.9 0.1 1"/>
+      </body>
+    </body>
+  </worldbody>
+
+  <tendon>
+    <fixed name="body_mode_1" stiffness="19281.7" damping="5.55434" springlength="0">
+      <joint joint="flex_front_left_mount" coef="1.72779"/>
+      <joint joint="flex_rear_left_mount" coef="-1.8463"/>
+      <joint joint="flex_front_left_end" coef="1.73837"/>
+      <joint joint="flex_rear_left_end" coef="-1.84939"/>
+      <joint joint="flex_front_right_mount" coef="-1.81664"/>
+      <joint joint="flex_rear_right_mount" coef="1.81884"/>
+      <joint joint="flex_front_right_end" coef="-1.7861"/>
+      <joint joint="flex_rear_right_end" coef="1.8436"/>
+      <joint joint="flex_engine" coef="-0.149118"/>
+      <joint joint="flex_driver" coef="0.18466"/>
+      <joint joint="flex_passenger" coef="-0.222232"/>
+      <joint joint="flex_vip" coef="0.450148"/>
+      <joint joint="flex_rear_left_seat" coef="-0.476205"/>
+      <joint joint="flex_floor" coef="0.66217"/>
+      <joint joint="flex_steering" coef="0.247245"/>
+    </fixed>
+    <fixed name="body_mode_2" stiffness="22815.4" damping="6.04191" springlength="0">
+      <joint joint="flex_front_left_mount" coef="0.174241"/>
+      <joint joint="flex_rear_left_mount" coef="0.618914"/>
+      <joint joint="flex_front_left_end" coef="1.65052"/>
+      <joint joint="flex_rear_left_end" coef="1.93817"/>
+      <joint joint="flex_front_right_mount" coef="0.085892"/>
+      <joint joint="flex_rear_right_mount" coef="0.684519"/>
+      <joint joint="flex_front_right_end" coef="1.5679"/>
+      <joint joint="flex_rear_right_end" coef="2.00884"/>
+      <joint joint="flex_engine" coef="3.86377"/>
+      <joint joint="flex_driver" coef="-0.922608"/>
+      <joint joint="flex_passenger" coef="-0.937782"/>
+      <joint joint="flex_vip" coef="-0.647862"/>
+      <joint joint="flex_rear_left_seat" coef="-0.661005"/>
+      <joint joint="flex_floor" coef="-0.638336"/>
+      <joint joint="flex_steering" coef="-0.282356"/>
+    </fixed>
+    <fixed name="body_mode_3" stiffness="30686.4" damping="7.00701" springlength="0">
+      <joint joint="flex_front_left_mount" coef="-0.56346"/>
+      <joint joint="flex_rear_left_mount" coef="-0.485363"/>
+      <joint joint="flex_front_left_end" coef="-2.13949"/>
+      <joint joint="flex_rear_left_end" coef="-2.01901"/>
+      <joint joint="flex_front_right_mount" coef="0.54485"/>
+      <joint joint="flex_rear_right_mount" coef="0.487915"/>
+      <joint joint="flex_front_right_end" coef="2.15059"/>
+      <joint joint="flex_rear_right_end" coef="2.04467"/>
+      <joint joint="flex_engine" coef="-0.00774701"/>
+      <joint joint="flex_driver" coef="0.555057"/>
+      <joint joint="flex_passenger" coef="-0.576439"/>
+      <joint joint="flex_vip" coef="-0.463513"/>
+      <joint joint="flex_rear_left_seat" coef="0.448536"/>
+      <joint joint="flex_floor" coef="0.263346"/>
+      <joint joint="flex_steering" coef="0.127538"/>
+    </fixed>
+    <fixed name="body_mode_4" stiffness="49528.7" damping="8.90202" springlength="0">
+      <joint joint="flex_front_left_mount" coef="-2.24206"/>
+      <joint joint="flex_rear_left_mount" coef="2.19227"/>
+      <joint joint="flex_front_left_end" coef="1.25162"/>
+      <joint joint="flex_rear_left_end" coef="-1.4071"/>
+      <joint joint="flex_front_right_mount" coef="2.41285"/>
+      <joint joint="flex_rear_right_mount" coef="-2.19239"/>
+      <joint joint="flex_front_right_end" coef="-1.29322"/>
+      <joint joint="flex_rear_right_end" coef="1.24806"/>
+      <joint joint="flex_engine" coef="0.138216"/>
+      <joint joint="flex_driver" coef="-0.44999"/>
+      <joint joint="flex_passenger" coef="0.607561"/>
+      <joint joint="flex_vip" coef="-0.918321"/>
+      <joint joint="flex_rear_left_seat" coef="1.02842"/>
+      <joint joint="flex_floor" coef="-1.29925"/>
+      <joint joint="flex_steering" coef="-0.500393"/>
+    </fixed>
+    <fixed name="body_mode_5" stiffness="70638.3" damping="10.6311" springlength="0">
+      <joint joint="flex_front_left_mount" coef="2.76566"/>
+      <joint joint="flex_rear_left_mount" coef="2.5625"/>
+      <joint joint="flex_front_left_end" coef="-0.585857"/>
+      <joint joint="flex_rear_left_end" coef="-0.622176"/>
+      <joint joint="flex_front_right_mount" coef="-2.75776"/>
+      <joint joint="flex_rear_right_mount" coef="-2.56322"/>
+      <joint joint="flex_front_right_end" coef="0.581497"/>
+      <joint joint="flex_rear_right_end" coef="0.611913"/>
+      <joint joint="flex_engine" coef="0.00367125"/>
+      <joint joint="flex_driver" coef="-1.52123"/>
+      <joint joint="flex_passenger" coef="1.53011"/>
+      <joint joint="flex_vip" coef="0.930462"/>
+      <joint joint="flex_rear_left_seat" coef="-0.924185"/>
+      <joint joint="flex_floor" coef="-0.0386527"/>
+      <joint joint="flex_steering" coef="-0.102028"/>
+    </fixed>
+    <fixed name="body_mode_6" stiffness="90579.7" damping="12.0386" springlength="0">
+      <joint joint="flex_front_left_mount" coef="-1.01623"/>
+      <joint joint="flex_rear_left_mount" coef="-1.78472"/>
+      <joint joint="flex_front_left_end" coef="-0.188356"/>
+      <joint joint="flex_rear_left_end" coef="-0.066401"/>
+      <joint joint="flex_front_right_mount" coef="1.25367"/>
+      <joint joint="flex_rear_right_mount" coef="1.78761"/>
+      <joint joint="flex_front_right_end" coef="0.137675"/>
+      <joint joint="flex_rear_right_end" coef="-0.145394"/>
+      <joint joint="flex_engine" coef="0.200114"/>
+      <joint joint="flex_driver" coef="-2.15912"/>
+      <joint joint="flex_passenger" coef="2.37362"/>
+      <joint joint="flex_vip" coef="1.38862"/>
+      <joint joint="flex_rear_left_seat" coef="-1.23869"/>
+      <joint joint="flex_floor" coef="-1.58724"/>
+      <joint joint="flex_steering" coef="-0.683256"/>
+    </fixed>
+    <fixed name="body_mode_7" stiffness="127008" damping="14.2553" springlength="0">
+      <joint joint="flex_front_left_mount" coef="-1.74124"/>
+      <joint joint="flex_rear_left_mount" coef="1.08106"/>
+      <joint joint="flex_front_left_end" coef="0.189531"/>
+      <joint joint="flex_rear_left_end" coef="-0.145347"/>
+      <joint joint="flex_front_right_mount" coef="1.59052"/>
+      <joint joint="flex_rear_right_mount" coef="-1.08014"/>
+      <joint joint="flex_front_right_end" coef="-0.15017"/>
+      <joint joint="flex_rear_right_end" coef="0.28889"/>
+      <joint joint="flex_engine" coef="-0.119026"/>
+      <joint joint="flex_driver" coef="1.05075"/>
+      <joint joint="flex_passenger" coef="-1.19153"/>
+      <joint joint="flex_vip" coef="2.77349"/>
+      <joint joint="flex_rear_left_seat" coef="-2.87193"/>
+      <joint joint="flex_floor" coef="1.13353"/>
+      <joint joint="flex_steering" coef="0.519355"/>
+    </fixed>
+    <fixed name="body_mode_8" stiffness="477689" damping="27.646" springlength="0">
+      <joint joint="flex_front_left_mount" coef="4.64935"/>
+      <joint joint="flex_rear_left_mount" coef="-0.0128784"/>
+      <joint joint="flex_front_left_end" coef="-0.402357"/>
+      <joint joint="flex_rear_left_end" coef="-0.0370096"/>
+      <joint joint="flex_front_right_mount" coef="4.02705"/>
+      <joint joint="flex_rear_right_mount" coef="-0.0467622"/>
+      <joint joint="flex_front_right_end" coef="-0.352545"/>
+      <joint joint="flex_rear_right_end" coef="-0.0333057"/>
+      <joint joint="flex_engine" coef="-1.93411"/>
+      <joint joint="flex_driver" coef="0.365237"/>
+      <joint joint="flex_passenger" coef="-0.610596"/>
+      <joint joint="flex_vip" coef="0.139282"/>
+      <joint joint="flex_rear_left_seat" coef="-0.215601"/>
+      <joint joint="flex_floor" coef="-1.12011"/>
+      <joint joint="flex_steering" coef="-0.360022"/>
+    </fixed>
+    <fixed name="body_mode_9" stiffness="477689" damping="27.646" springlength="0">
+      <joint joint="flex_front_left_mount" coef="4.71001e-17"/>
+      <joint joint="flex_rear_left_mount" coef="4.05384"/>
+      <joint joint="flex_front_left_end" coef="-0.145777"/>
+      <joint joint="flex_rear_left_end" coef="-0.82653"/>
+      <joint joint="flex_front_right_mount" coef="-0.033456"/>
+      <joint joint="flex_rear_right_mount" coef="4.052"/>
+      <joint joint="flex_front_right_end" coef="-0.143089"/>
+      <joint joint="flex_rear_right_end" coef="-0.82633"/>
+      <joint joint="flex_engine" coef="-0.338584"/>
+      <joint joint="flex_driver" coef="-0.00322247"/>
+      <joint joint="flex_passenger" coef="-0.0562169"/>
+      <joint joint="flex_vip" coef="-0.235984"/>
+      <joint joint="flex_rear_left_seat" coef="-0.255194"/>
+      <joint joint="flex_floor" coef="-0.0570913"/>
+      <joint joint="flex_steering" coef="-0.0229525"/>
+    </fixed>
+    <fixed name="body_mode_10" stiffness="477689" damping="27.646" springlength="0">
+      <joint joint="flex_front_left_mount" coef="-2.77811e-17"/>
+      <joint joint="flex_rear_left_mount" coef="-4.59676e-17"/>
+      <joint joint="flex_front_left_end" coef="2.50911"/>
+      <joint joint="flex_rear_left_end" coef="-1.10945"/>
+      <joint joint="flex_front_right_mount" coef="0.024716"/>
+      <joint joint="flex_rear_right_mount" coef="0.00142863"/>
+      <joint joint="flex_front_right_end" coef="2.50706"/>
+      <joint joint="flex_rear_right_end" coef="-1.1096"/>
+      <joint joint="flex_engine" coef="-4.96533"/>
+      <joint joint="flex_driver" coef="0.382718"/>
+      <joint joint="flex_passenger" coef="0.425026"/>
+      <joint joint="flex_vip" coef="0.382055"/>
+      <joint joint="flex_rear_left_seat" coef="0.397017"/>
+      <joint joint="flex_floor" coef="0.0236383"/>
+      <joint joint="flex_steering" coef="0.0382844"/>
+    </fixed>
+    <fixed name="body_mode_11" stiffness="477689" damping="27.646" springlength="0">
+      <joint joint="flex_front_left_mount" coef="-6.33506e-17"/>
+      <joint joint="flex_rear_left_mount" coef="2.98018e-16"/>
+      <joint joint="flex_front_left_end" coef="3.82142e-16"/>
+      <joint joint="flex_rear_left_end" coef="1.66904"/>
+      <joint joint="flex_front_right_mount" coef="0.289831"/>
+      <joint joint="flex_rear_right_mount" coef="0.0159867"/>
+      <joint joint="flex_front_right_end" coef="-0.0233567"/>
+      <joint joint="flex_rear_right_end" coef="1.66729"/>
+      <joint joint="flex_engine" coef="-6.87826"/>
+      <joint joint="flex_driver" coef="0.917405"/>
+      <joint joint="flex_passenger" coef="1.3807"/>
+      <joint joint="flex_vip" coef="0.308789"/>
+      <joint joint="flex_rear_left_seat" coef="0.476226"/>
+      <joint joint="flex_floor" coef="0.469908"/>
+      <joint joint="flex_steering" coef="0.22723"/>
+    </fixed>
+    <fixed name="body_mode_12" stiffness="477689" damping="27.646" springlength="0">
+      <joint joint="flex_front_left_mount" coef="7.14113e-17"/>
+      <joint joint="flex_rear_left_mount" coef="-1.15502e-16"/>
+      <joint joint="flex_front_left_end" coef="-4.32284e-17"/>
+      <joint joint="flex_rear_left_end" coef="7.29073e-17"/>
+      <joint joint="flex_front_right_mount" coef="2.06258"/>
+      <joint joint="flex_rear_right_mount" coef="0.112152"/>
+      <joint joint="flex_front_right_end" coef="-0.164982"/>
+      <joint joint="flex_rear_right_end" coef="-0.0122595"/>
+      <joint joint="flex_engine" coef="0.0203362"/>
+      <joint joint="flex_driver" coef="-2.05431"/>
+      <joint joint="flex_passenger" coef="1.17344"/>
+      <joint joint="flex_vip" coef="-0.827854"/>
+      <joint joint="flex_rear_left_seat" coef="0.346768"/>
+      <joint joint="flex_floor" coef="3.75094"/>
+      <joint joint="flex_steering" coef="1.14901"/>
+    </fixed>
+    <fixed name="body_mode_13" stiffness="477689" damping="27.646" springlength="0">
+      <joint joint="flex_front_left_mount" coef="1.49579e-16"/>
+      <joint joint="flex_rear_left_mount" coef="1.06788e-17"/>
+      <joint joint="flex_front_left_end" coef="-7.78924e-17"/>
+      <joint joint="flex_rear_left_end" coef="8.22126e-18"/>
+      <joint joint="flex_front_right_mount" coef="-1.2548e-16"/>
+      <joint joint="flex_rear_right_mount" coef="0.0104622"/>
+      <joint joint="flex_front_right_end" coef="-0.0079915"/>
+      <joint joint="flex_rear_right_end" coef="-0.00114364"/>
+      <joint joint="flex_engine" coef="0.186632"/>
+      <joint joint="flex_driver" coef="-0.277251"/>
+      <joint joint="flex_passenger" coef="0.170969"/>
+      <joint joint="flex_vip" coef="-0.0856247"/>
+      <joint joint="flex_rear_left_seat" coef="0.0239512"/>
+      <joint joint="flex_floor" coef="-2.63176"/>
+      <joint joint="flex_steering" coef="3.02776"/>
+    </fixed>
+    <fixed name="body_mode_14" stiffness="477689" damping="27.646" springlength="0">
+      <joint joint="flex_front_left_mount" coef="-8.08187e-17"/>
+      <joint joint="flex_rear_left_mount" coef="-2.79482e-16"/>
+      <joint joint="flex_front_left_end" coef="-4.12809e-16"/>
+      <joint joint="flex_rear_left_end" coef="-7.4955e-17"/>
+      <joint joint="flex_front_right_mount" coef="3.05878e-16"/>
+      <joint joint="flex_rear_right_mount" coef="4.20523e-17"/>
+      <joint joint="flex_front_right_end" coef="1.3531e-16"/>
+      <joint joint="flex_rear_right_end" coef="-1.22042e-16"/>
+      <joint joint="flex_engine" coef="4.20727"/>
+      <joint joint="flex_driver" coef="2.46497"/>
+      <joint joint="flex_passenger" coef="2.46497"/>
+      <joint joint="flex_vip" coef="1.46053"/>
+      <joint joint="flex_rear_left_seat" coef="1.46053"/>
+      <joint joint="flex_floor" coef="1.15984e-13"/>
+      <joint joint="flex_steering" coef="-1.29344e-13"/>
+    </fixed>
+    <fixed name="body_mode_15" stiffness="477689" damping="27.646" springlength="0">
+      <joint joint="flex_front_left_mount" coef="-1.08146e-17"/>
+      <joint joint="flex_rear_left_mount" coef="7.72532e-17"/>
+      <joint joint="flex_front_left_end" coef="-4.60827e-17"/>
+      <joint joint="flex_rear_left_end" coef="-1.63968e-16"/>
+      <joint joint="flex_front_right_mount" coef="4.40096e-17"/>
+      <joint joint="flex_rear_right_mount" coef="4.31699e-17"/>
+      <joint joint="flex_front_right_end" coef="1.10178e-15"/>
+      <joint joint="flex_rear_right_end" coef="-6.38857e-17"/>
+      <joint joint="flex_engine" coef="6.0054e-17"/>
+      <joint joint="flex_driver" coef="1.83032"/>
+      <joint joint="flex_passenger" coef="1.83032"/>
+      <joint joint="flex_vip" coef="-2.96479"/>
+      <joint joint="flex_rear_left_seat" coef="-2.96479"/>
+      <joint joint="flex_floor" coef="3.4191e-13"/>
+      <joint joint="flex_steering" coef="-3.89984e-13"/>
+    </fixed>
+    <spatial name="tie_rod_fl" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.412895">
+      <site site="tie_rod_inner_fl"/>
+      <site site="tie_rod_outer_fl"/>
+    </spatial>
+    <spatial name="tie_rod_fr" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.412903">
+      <site site="tie_rod_inner_fr"/>
+      <site site="tie_rod_outer_fr"/>
+    </spatial>
+    <spatial name="tie_rod_rl" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.40145">
+      <site site="tie_rod_inner_rl"/>
+      <site site="tie_rod_outer_rl"/>
+    </spatial>
+    <spatial name="lower_lateral_rl" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.301602">
+      <site site="lower_lateral_inner_rl"/>
+      <site site="lower_lateral_outer_rl"/>
+    </spatial>
+    <spatial name="lower_trailing_rl" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.569415">
+      <site site="lower_trailing_inner_rl"/>
+      <site site="lower_trailing_outer_rl"/>
+    </spatial>
+    <spatial name="upper_lateral_rl" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.293104">
+      <site site="upper_lateral_inner_rl"/>
+      <site site="upper_lateral_outer_rl"/>
+    </spatial>
+    <spatial name="upper_trailing_rl" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.219677">
+      <site site="upper_trailing_inner_rl"/>
+      <site site="upper_trailing_outer_rl"/>
+    </spatial>
+    <spatial name="spring_rl" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516371">
+      <site site="spring_lower_rl"/>
+      <site site="spring_upper_rl"/>
+    </spatial>
+    <spatial name="tie_rod_rr" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.40145">
+      <site site="tie_rod_inner_rr"/>
+      <site site="tie_rod_outer_rr"/>
+    </spatial>
+    <spatial name="lower_lateral_rr" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.301602">
+      <site site="lower_lateral_inner_rr"/>
+      <site site="lower_lateral_outer_rr"/>
+    </spatial>
+    <spatial name="lower_trailing_rr" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.569415">
+      <site site="lower_trailing_inner_rr"/>
+      <site site="lower_trailing_outer_rr"/>
+    </spatial>
+    <spatial name="upper_lateral_rr" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.293104">
+      <site site="upper_lateral_inner_rr"/>
+      <site site="upper_lateral_outer_rr"/>
+    </spatial>
+    <spatial name="upper_trailing_rr" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.219677">
+      <site site="upper_trailing_inner_rr"/>
+      <site site="upper_trailing_outer_rr"/>
+    </spatial>
+    <spatial name="spring_rr" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516381">
+      <site site="spring_lower_rr"/>
+      <site site="spring_upper_rr"/>
+    </spatial>
+  </tendon>
+
+  <equality>
+    <connect name="lower_ball_joint_fl" site1="lower_ball_joint_arm_fl" site2="lower_ball_joint_fl" solref="0.001" solimp="0.9999 0.9999"/>
+
+    <tendon name="tie_rod_fl" tendon1="tie_rod_fl" solref="0.001" solimp="0.9999 0.9999"/>
+    <connect name="lower_ball_joint_fr" site1="lower_ball_joint_arm_fr" site2="lower_ball_joint_fr" solref="0.001" solimp="0.9999 0.9999"/>
+
+    <tendon name="tie_rod_fr" tendon1="tie_rod_fr" solref="0.001" solimp="0.9999 0.9999"/>
+
+    <tendon name="tie_rod_rl" tendon1="tie_rod_rl" solref="0.001" solimp="0.9999 0.9999"/>
+
+    <tendon name="lower_lateral_rl" tendon1="lower_lateral_rl" solref="0.001" solimp="0.9999 0.9999"/>
+
+    <tendon name="lower_trailing_rl" tendon1="lower_trailing_rl" solref="0.001" solimp="0.9999 0.9999"/>
+
+    <tendon name="upper_lateral_rl" tendon1="upper_lateral_rl" solref="0.001" solimp="0.9999 0.9999"/>
+
+    <tendon name="upper_trailing_rl" tendon1="upper_trailing_rl" solref="0.001" solimp="0.9999 0.9999"/>
+
+    <tendon name="tie_rod_rr" tendon1="tie_rod_rr" solref="0.001" solimp="0.9999 0.9999"/>
+
+    <tendon name="lower_lateral_rr" tendon1="lower_lateral_rr" solref="0.001" solimp="0.9999 0.9999"/>
+
+    <tendon name="lower_trailing_rr" tendon1="lower_trailing_rr" solref="0.001" solimp="0.9999 0.9999"/>
+
+    <tendon name="upper_lateral_rr" tendon1="upper_lateral_rr" solref="0.001" solimp="0.9999 0.9999"/>
+
+    <tendon name="upper_trailing_rr" tendon1="upper_trailing_rr" solref="0.001" solimp="0.9999 0.9999"/>
+  </equality>
+
+  <actuator>
+    <general name="speed" site="chassis_cg" ctrlrange="-60 60" gear="-1" biastype="affine" gainprm="20000" biasprm="0 0 -20000"/>
+  </actuator>
+
+  <sensor>
+    <accelerometer site="sensor_driver" name="acc_driver"/>
+    <accelerometer site="sensor_floor" name="acc_floor"/>
+    <accelerometer site="sensor_steering" name="acc_steering"/>
+    <accelerometer site="sensor_vip" name="acc_vip"/>
+    <accelerometer site="sensor_passenger" name="acc_passenger"/>
+    <framequat objtype="xbody" objname="chassis" name="chassis_quat"/>
+    <accelerometer site="wheel_centre_fl" name="acc_wheel_fl"/>
+    <framepos objtype="site" objname="wheel_centre_fl" reftype="xbody" refname="chassis" name="wheel_pos_fl"/>
+    <jointpos joint="tyre_fl" name="tyre_defl_fl"/>
+    <accelerometer site="wheel_centre_fr" name="acc_wheel_fr"/>
+    <framepos objtype="site" objname="wheel_centre_fr" reftype="xbody" refname="chassis" name="wheel_pos_fr"/>
+    <jointpos joint="tyre_fr" name="tyre_defl_fr"/>
+    <accelerometer site="wheel_centre_rl" name="acc_wheel_rl"/>
+    <framepos objtype="site" objname="wheel_centre_rl" reftype="xbody" refname="chassis" name="wheel_pos_rl"/>
+    <jointpos joint="tyre_rl" name="tyre_defl_rl"/>
+    <accelerometer site="wheel_centre_rr" name="acc_wheel_rr"/>
+    <framepos objtype="site" objname="wheel_centre_rr" reftype="xbody" refname="chassis" name="wheel_pos_rr"/>
+    <jointpos joint="tyre_rr" name="tyre_defl_rr"/>
+  </sensor>
+
+  <keyframe>
+    <key name="settled" qpos="6.10552e-05 -2.2665e-07 0.0553942 0.999994 -4.51409e-08 -0.0033933 2.94749e-08 0.000207429 1 -3.28333e-07 2.91117e-07 6.69914e-08 4.02967e-06 -0.000119459 3.60161e-05 -1.14914e-05 0.00027306 -5.73311e-05 5.82567e-06 -0.000259118 1 3.44847e-06 4.717e-05 3.83503e-05 -2.57012e-05 -6.15014e-05 0.000395085 0.00049224 0.000266504 1 -3.85437e-06 -3.37321e-06 3.83872e-07 -4.82994e-05 0.000126788 3.09392e-05 -0.000137637 0.000231822 -4.93454e-05 -4.99965e-06 -0.000222987 1 -2.97078e-06 4.06048e-05 -3.30124e-05 3.88312e-05 -5.63521e-05 0.000424299 0.000451759 0.0001764 -0.000142688 -8.17091e-05 -8.13741e-05 -5.41691e-05 -7.79149e-05 -8.81897e-05"/>
+  </keyframe>
+</mujoco>

@@ -1,0 +1,1 @@
+"""MJCF generation: MjSpec builder, flexible body, visual meshes, static equilibrium."""

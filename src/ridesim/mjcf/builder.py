@@ -1,0 +1,409 @@
+"""MjSpec builder: the full vehicle (or the body alone) from a Vehicle, in SI units.
+
+Layout of the generated model (names fixed by DESIGN.md section 2):
+- ``chassis``: rigid core of the body on a free joint, pitched so the four design
+  contact points touch the road plane z = 0. The body frame is the hardpoint frame
+  (X rearward, Y right, Z up), so sites sit at the tables' coordinates / 1000.
+- ``lump_<name>``: lumped masses on vertical slides ``flex_<name>`` coupled by the
+  fixed tendons ``body_mode_<j>`` (see flexbody.py). Body-side hardpoints and the
+  sensor sites ``sensor_<position>`` are on lumps.
+- McPherson corner: ``strut_rod_<c>`` (ball joint at the top mount) -> ``carrier_<c>``
+  (slide along the strut axis, carrying the coil spring and damper); ``lower_arm_<c>``
+  (hinge on the bush axis) joined to the carrier by a ball (connect equality at
+  sites); tie rod = spatial tendon held at its length by a tendon equality.
+- Five-link corner: ``carrier_<c>`` with 3 slides and a ball joint; five spatial-tendon
+  links with tendon equalities; spring/damper = a spatial tendon.
+- ``wheel_<c>``: spin hinge on the carrier. ``tyre_<c>``: a light follower on a radial
+  slide with the tyre's stiffness and damping, carrying a small frictionless sphere
+  that rides on the road (the explicit tyre spring of DESIGN.md section 5).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+from ridesim.mjcf import flexbody, meshes
+from ridesim.vehicle import Axle, Vehicle, si
+
+CORNERS = (("fl", "front", -1.0), ("fr", "front", 1.0), ("rl", "rear", -1.0), ("rr", "rear", 1.0))
+TIMESTEP_S = 0.0005
+GRAVITY = 9.81
+FOLLOWER_KG = 0.25  # tyre follower (tread band) mass, light so contact softness does not matter
+FOLLOWER_RADIUS_M = 0.004
+STRUT_ROD_FRACTION = 0.1  # of the front carrier mass, carried by the strut rod (needs real mass)
+EQ_SOLREF = (0.001, 1.0)  # 1 ms time constant: implicitfast's floor of 2 steps at 0.5 ms
+EQ_SOLIMP = (0.9999, 0.9999, 0.001, 0.5, 2.0)
+CONTACT_SOLREF = (0.001, 1.0)
+CONTACT_SOLIMP = (0.99, 0.999, 0.001, 0.5, 2.0)
+SPEED_GAIN_N_PER_MPS = 20000.0
+SENSOR_POSITIONS = ("driver", "floor", "steering", "vip", "passenger")
+
+
+def mirror(p, sign: float) -> np.ndarray:
+    """Right-corner vector -> this corner's (sign -1: left, y -> -y)."""
+    q = np.array(p, dtype=float)
+    q[1] *= sign
+    return q
+
+
+@dataclass
+class Preloads:
+    """Spring preloads per corner (N, compression) and static tyre loads (N)."""
+
+    spring_n: dict[str, float] = field(default_factory=dict)
+    tyre_n: dict[str, float] = field(default_factory=dict)
+
+
+@dataclass
+class BuildInfo:
+    """What the builder decided that later stages need (names, lumps, couplings)."""
+
+    lumps: list[flexbody.Lump]
+    coupling: flexbody.ModalCoupling | None
+    chassis_pos: np.ndarray
+    chassis_quat: np.ndarray
+    preloads: Preloads
+
+
+def chassis_pose(vehicle: Vehicle) -> tuple[np.ndarray, np.ndarray]:
+    """World position and quaternion of the body frame so the contact points touch z = 0."""
+    cf = si(vehicle.axle("front").hardpoints["tyre_contact"])
+    cr = si(vehicle.axle("rear").hardpoints["tyre_contact"])
+    alpha = np.arctan((cf[2] - cr[2]) / (cf[0] - cr[0]))  # small rotation about +Y
+    quat = np.array([np.cos(alpha / 2), 0.0, np.sin(alpha / 2), 0.0])
+    rot = np.zeros(9)
+    mujoco.mju_quat2Mat(rot, quat)
+    z = -(rot.reshape(3, 3) @ cf)[2]
+    return np.array([0.0, 0.0, z]), quat
+
+
+def _core_inertial(vehicle: Vehicle, lumps: list[flexbody.Lump]):
+    """Mass, CG (m) and full inertia (about its CG) of the core so the body totals hold."""
+    b = vehicle.body
+    m_tot, cg = b["mass_kg"], si(b["cg_mm"])
+    i_tot = np.diag(b["inertia_kgm2"])
+    m_l = np.array([l.mass_kg for l in lumps])
+    p_l = np.array([si(l.pos_mm) for l in lumps])
+    m0 = m_tot - m_l.sum()
+    if m0 <= 0.1 * m_tot:
+        raise ValueError("the body lumps take more than 90 % of the body mass")
+    c0 = (m_tot * cg - m_l @ p_l) / m0
+    i0 = i_tot.copy()
+    for m, p in zip(np.append(m_l, m0), np.vstack([p_l, c0])):
+        d = p - cg
+        i0 -= m * (d @ d * np.eye(3) - np.outer(d, d))
+    i0 = 0.5 * (i0 + i0.T)
+    if np.min(np.linalg.eigvalsh(i0)) <= 0:
+        raise ValueError("body inertia too small for the lump layout (the core inertia would be negative)")
+    return m0, c0, i0
+
+
+class _Builder:
+    def __init__(self, vehicle: Vehicle, with_suspension: bool, coupling, preloads: Preloads | None,
+                 road=None):
+        self.v = vehicle
+        self.spec = mujoco.MjSpec()
+        self.with_suspension = with_suspension
+        self.coupling = coupling
+        self.preloads = preloads or Preloads()
+        self.road = road
+        self.lumps = flexbody.layout(vehicle)
+        self.lump_bodies: dict[str, mujoco.MjsBody] = {}
+        self.assets: dict[str, bytes] = {}
+
+    # --- top level ---------------------------------------------------------------------
+    def build(self):
+        s = self.spec
+        s.modelname = self.v.name.replace(" ", "_")
+        s.compiler.degree = False
+        s.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
+        s.meshdir = "assets"
+        opt = s.option
+        opt.timestep = TIMESTEP_S
+        opt.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+        opt.solver = mujoco.mjtSolver.mjSOL_NEWTON
+        opt.iterations = 50
+        opt.tolerance = 1e-10
+        opt.gravity = [0.0, 0.0, -GRAVITY]
+        s.visual.global_.offwidth = 1920
+        s.visual.global_.offheight = 1080
+        s.stat.extent = 4.0
+        s.stat.center = [3.0, 0.0, 0.5]
+        pos, quat = chassis_pose(self.v)
+        self._road()
+        ch = s.worldbody.add_body(name="chassis", pos=pos, quat=quat)
+        ch.add_freejoint(name="chassis_free")
+        m0, c0, i0 = _core_inertial(self.v, self.lumps)
+        ch.explicitinertial = True
+        ch.mass, ch.ipos = m0, c0
+        ch.fullinertia = [i0[0, 0], i0[1, 1], i0[2, 2], i0[0, 1], i0[0, 2], i0[1, 2]]
+        ch.add_site(name="chassis_cg", pos=si(self.v.body["cg_mm"]), size=[0.02] * 3)
+        self._body_shell(ch)
+        self._cameras(ch)
+        for lump in self.lumps:
+            self._lump(ch, lump)
+        if self.coupling is not None:
+            self._modal_tendons()
+        if self.with_suspension:
+            for corner, axle_name, sign in CORNERS:
+                axle = self.v.axle(axle_name)
+                mount = self.lump_bodies[f"{axle_name}_{'left' if sign < 0 else 'right'}_mount"]
+                if axle.template.name == "mcpherson":
+                    self._mcpherson(mount, corner, axle, sign)
+                elif axle.template.name == "five_link":
+                    self._five_link(mount, corner, axle, sign)
+                else:
+                    raise ValueError(f"no MJCF builder for suspension {axle.template.name!r}")
+            self._speed_actuator()
+        self._sensors()
+        s.assets = dict(self.assets)
+        return s
+
+    def _road(self):
+        s = self.spec
+        s.add_texture(name="grid", type=mujoco.mjtTexture.mjTEXTURE_2D, builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER,
+                      width=512, height=512, rgb1=[0.32, 0.32, 0.34], rgb2=[0.28, 0.28, 0.30])
+        mat = s.add_material(name="asphalt", texrepeat=[40, 40])
+        mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = "grid"
+        s.worldbody.add_light(name="sun", pos=[0, 0, 20], dir=[0.3, 0.2, -1],
+                              type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, castshadow=False)
+        if self.road is None:
+            s.worldbody.add_geom(name="road", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[200, 10, 0.1],
+                                 material="asphalt", contype=1, conaffinity=0, condim=1,
+                                 solref=CONTACT_SOLREF, solimp=CONTACT_SOLIMP)
+        else:
+            self.road.add_to(s, material="asphalt", solref=CONTACT_SOLREF, solimp=CONTACT_SOLIMP)
+
+    def _body_shell(self, ch):
+        name, data = meshes.body_shell(self.v)
+        self.assets[name] = data
+        self.spec.add_mesh(name="body_shell", file=name)
+        ch.add_geom(name="body_shell", type=mujoco.mjtGeom.mjGEOM_MESH, meshname="body_shell",
+                    rgba=[0.75, 0.12, 0.10, 0.35], contype=0, conaffinity=0, group=1)
+
+    def _cameras(self, ch):
+        cg = si(self.v.body["cg_mm"])
+        ch.add_camera(name="side", pos=cg + np.array([0.0, -6.5, 0.3]), xyaxes=[1, 0, 0, 0, 0, 1],
+                      mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM)
+        eye = cg + np.array([-4.5, -4.5, 2.2])
+        fwd = cg - eye
+        fwd /= np.linalg.norm(fwd)
+        x = np.cross(fwd, [0.0, 0.0, 1.0])
+        x /= np.linalg.norm(x)
+        y = np.cross(x, fwd)
+        ch.add_camera(name="three_quarter", pos=eye, xyaxes=np.concatenate([x, y]),
+                      mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM)
+
+    def _lump(self, ch, lump: flexbody.Lump):
+        b = ch.add_body(name=f"lump_{lump.name}", pos=si(lump.pos_mm))
+        b.add_joint(name=f"flex_{lump.name}", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1])
+        b.explicitinertial = True
+        b.mass, b.ipos, b.inertia = lump.mass_kg, [0.0, 0.0, 0.0], [1e-3, 1e-3, 1e-3]
+        b.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[0.03, 0, 0], rgba=[0.9, 0.8, 0.2, 1],
+                   contype=0, conaffinity=0, group=2)
+        if lump.name in SENSOR_POSITIONS:
+            b.add_site(name=f"sensor_{lump.name}", size=[0.02] * 3, rgba=[0.1, 0.9, 0.1, 1])
+        self.lump_bodies[lump.name] = b
+
+    def _modal_tendons(self):
+        c = self.coupling
+        for j in range(len(c.stiffness)):
+            t = self.spec.add_tendon(name=f"body_mode_{j + 1}")
+            t.stiffness = [c.stiffness[j], 0.0, 0.0]
+            t.damping = [c.damping[j], 0.0, 0.0]
+            t.springlength = [0.0, 0.0]
+            for lump, coef in zip(self.lumps, c.coefficients[j]):
+                t.wrap_joint(f"flex_{lump.name}", coef)
+
+    # --- corners -----------------------------------------------------------------------
+    def _site(self, body, name: str, world_m: np.ndarray, body_origin_m: np.ndarray):
+        body.add_site(name=name, pos=world_m - body_origin_m, size=[0.008] * 3)
+
+    def _hp(self, axle: Axle, name: str, sign: float) -> np.ndarray:
+        return si(mirror(axle.hardpoints[name], sign))
+
+    def _mcpherson(self, mount, c: str, axle: Axle, sign: float):
+        m = axle.masses
+        mount_o = si(self._lump_pos(mount))
+        top, low = self._hp(axle, "strut_top", sign), self._hp(axle, "strut_lower", sign)
+        wc = self._hp(axle, "wheel_centre", sign)
+        axis = (top - low) / np.linalg.norm(top - low)
+        rod = mount.add_body(name=f"strut_rod_{c}", pos=top - mount_o)
+        rod.add_joint(name=f"strut_top_{c}", type=mujoco.mjtJoint.mjJNT_BALL)
+        rod_mass = STRUT_ROD_FRACTION * m["carrier_kg"]
+        rod.explicitinertial = True
+        rod.mass, rod.ipos, rod.inertia = rod_mass, -0.15 * axis, [0.01, 0.01, 0.002]
+        rod.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=np.concatenate([[0, 0, 0], -0.25 * axis]),
+                     size=[0.012, 0, 0], rgba=[0.8, 0.8, 0.85, 1], contype=0, conaffinity=0, group=1)
+        car = rod.add_body(name=f"carrier_{c}", pos=wc - top)
+        slide = car.add_joint(name=f"strut_{c}", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=axis, pos=low - wc)
+        spring = axle.spring
+        slide.stiffness = [spring.rate_n_per_mm * 1e3, 0.0, 0.0]
+        slide.damping = [spring.damping_ns_per_m, 0.0, 0.0]
+        slide.springref = -self.preloads.spring_n.get(c, 0.0) / (spring.rate_n_per_mm * 1e3)
+        self._carrier_inertial(car, (1.0 - STRUT_ROD_FRACTION) * m["carrier_kg"], m["carrier_inertia_kgm2"])
+        car.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=np.concatenate([low - wc, low - wc + 0.3 * axis]),
+                     size=[0.025, 0, 0], rgba=[0.3, 0.3, 0.35, 1], contype=0, conaffinity=0, group=1)
+        # lower arm: hinge on the bush axis, ball joint to the carrier
+        a, b = self._hp(axle, "lower_arm_front", sign), self._hp(axle, "lower_arm_rear", sign)
+        ball = self._hp(axle, "lower_ball_joint", sign)
+        h = (b - a) / np.linalg.norm(b - a)
+        foot = a + h * np.dot(ball - a, h)
+        arm = mount.add_body(name=f"lower_arm_{c}", pos=foot - mount_o)
+        arm.add_joint(name=f"lower_arm_{c}", type=mujoco.mjtJoint.mjJNT_HINGE, axis=h)
+        arm.explicitinertial = True
+        arm.mass, arm.ipos, arm.inertia = m["lower_arm_kg"], 0.5 * (ball - foot), m["lower_arm_inertia_kgm2"]
+        for p in (a, b):
+            arm.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=np.concatenate([p - foot, ball - foot]),
+                         size=[0.012, 0, 0], rgba=[0.2, 0.2, 0.25, 1], contype=0, conaffinity=0, group=1)
+        self._site(arm, f"lower_ball_joint_arm_{c}", ball, foot)
+        self._site(car, f"lower_ball_joint_{c}", ball, wc)
+        eq = self.spec.add_equality(name=f"lower_ball_joint_{c}", type=mujoco.mjtEq.mjEQ_CONNECT,
+                                    objtype=mujoco.mjtObj.mjOBJ_SITE, name1=f"lower_ball_joint_arm_{c}",
+                                    name2=f"lower_ball_joint_{c}")
+        eq.solref, eq.solimp = EQ_SOLREF, EQ_SOLIMP
+        self._link(mount, car, c, "tie_rod", axle, sign, mount_o, wc)
+        self._wheel_and_tyre(car, c, axle, sign, wc)
+
+    def _five_link(self, mount, c: str, axle: Axle, sign: float):
+        m = axle.masses
+        mount_o = si(self._lump_pos(mount))
+        wc = self._hp(axle, "wheel_centre", sign)
+        car = mount.add_body(name=f"carrier_{c}", pos=wc - mount_o)
+        for k, ax in enumerate(np.eye(3)):
+            car.add_joint(name=f"carrier_{'xyz'[k]}_{c}", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=ax)
+        car.add_joint(name=f"carrier_rot_{c}", type=mujoco.mjtJoint.mjJNT_BALL)
+        self._carrier_inertial(car, m["carrier_kg"], m["carrier_inertia_kgm2"])
+        for j in axle.template.joints:
+            self._link(mount, car, c, j.name, axle, sign, mount_o, wc)
+        lo, up = self._hp(axle, "spring_lower", sign), self._hp(axle, "spring_upper", sign)
+        self._site(car, f"spring_lower_{c}", lo, wc)
+        self._site(mount, f"spring_upper_{c}", up, mount_o)
+        t = self.spec.add_tendon(name=f"spring_{c}", width=0.02, rgba=[0.9, 0.6, 0.1, 1])
+        t.wrap_site(f"spring_lower_{c}")
+        t.wrap_site(f"spring_upper_{c}")
+        k = axle.spring.rate_n_per_mm * 1e3
+        length = float(np.linalg.norm(up - lo))
+        t.stiffness = [k, 0.0, 0.0]
+        t.damping = [axle.spring.damping_ns_per_m, 0.0, 0.0]
+        free = length + self.preloads.spring_n.get(c, 0.0) / k
+        t.springlength = [free, free]
+        self._wheel_and_tyre(car, c, axle, sign, wc)
+
+    def _link(self, mount, car, c: str, name: str, axle: Axle, sign: float, mount_o, wc):
+        """SS link: spatial tendon between body and carrier sites, held at its length."""
+        inner, outer = self._hp(axle, f"{name}_inner", sign), self._hp(axle, f"{name}_outer", sign)
+        self._site(mount, f"{name}_inner_{c}", inner, mount_o)
+        self._site(car, f"{name}_outer_{c}", outer, wc)
+        t = self.spec.add_tendon(name=f"{name}_{c}", width=0.008, rgba=[0.15, 0.15, 0.2, 1])
+        t.wrap_site(f"{name}_inner_{c}")
+        t.wrap_site(f"{name}_outer_{c}")
+        eq = self.spec.add_equality(name=f"{name}_{c}", type=mujoco.mjtEq.mjEQ_TENDON,
+                                    objtype=mujoco.mjtObj.mjOBJ_TENDON, name1=f"{name}_{c}")
+        eq.solref, eq.solimp = EQ_SOLREF, EQ_SOLIMP
+
+    def _carrier_inertial(self, car, mass: float, inertia):
+        car.explicitinertial = True
+        car.mass, car.ipos, car.inertia = mass, [0.0, 0.0, 0.0], inertia
+
+    def _wheel_and_tyre(self, car, c: str, axle: Axle, sign: float, wc):
+        corner = axle.corner()
+        a = mirror(corner.spin_axis0, sign)
+        wheel = car.add_body(name=f"wheel_{c}")
+        wheel.add_joint(name=f"wheel_spin_{c}", type=mujoco.mjtJoint.mjJNT_HINGE, axis=a)
+        wheel.explicitinertial = True
+        wheel.mass, wheel.ipos = axle.masses["wheel_kg"], [0.0, 0.0, 0.0]
+        wheel.inertia = axle.masses["wheel_inertia_kgm2"]
+        mesh_name = f"tyre_{axle.position}"
+        if mesh_name not in [m.name for m in self.spec.meshes]:
+            fname, data = meshes.tyre(si(axle.tyre.free_radius_mm), si(axle.tyre.width_mm))
+            self.assets[fname] = data
+            self.spec.add_mesh(name=mesh_name, file=fname)
+        spin = np.array([0.0, 1.0, 0.0])
+        wheel.add_geom(name=f"tyre_shape_{c}", type=mujoco.mjtGeom.mjGEOM_MESH, meshname=mesh_name,
+                       quat=_quat_between(spin, a), rgba=[0.08, 0.08, 0.08, 1], contype=0, conaffinity=0, group=1)
+        wheel.add_site(name=f"wheel_centre_{c}", size=[0.01] * 3)
+        down = np.array([0.0, 0.0, -1.0]) + a[2] * a
+        down /= np.linalg.norm(down)
+        contact = si(corner.radius) * down
+        tyre = car.add_body(name=f"tyre_{c}", pos=contact)
+        jt = tyre.add_joint(name=f"tyre_{c}", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1])
+        k = axle.tyre.stiffness_n_per_mm * 1e3
+        jt.stiffness = [k, 0.0, 0.0]
+        jt.damping = [axle.tyre.damping_ns_per_m, 0.0, 0.0]
+        jt.springref = -self.preloads.tyre_n.get(c, 0.0) / k
+        tyre.explicitinertial = True
+        tyre.mass, tyre.ipos, tyre.inertia = FOLLOWER_KG, [0.0, 0.0, 0.0], [1e-4, 1e-4, 1e-4]
+        tyre.add_geom(name=f"follower_{c}", type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[FOLLOWER_RADIUS_M, 0, 0],
+                      pos=[0, 0, FOLLOWER_RADIUS_M], contype=0, conaffinity=1, condim=1,
+                      solref=CONTACT_SOLREF, solimp=CONTACT_SOLIMP, rgba=[0.9, 0.2, 0.2, 1], group=2)
+
+    def _lump_pos(self, body) -> np.ndarray:
+        name = body.name.removeprefix("lump_")
+        return next(np.array(l.pos_mm) for l in self.lumps if l.name == name)
+
+    def _speed_actuator(self):
+        act = self.spec.add_actuator(name="speed", trntype=mujoco.mjtTrn.mjTRN_SITE, target="chassis_cg",
+                                     gear=[-1, 0, 0, 0, 0, 0])
+        act.gaintype = mujoco.mjtGain.mjGAIN_FIXED
+        act.biastype = mujoco.mjtBias.mjBIAS_AFFINE
+        act.gainprm[0] = SPEED_GAIN_N_PER_MPS
+        act.biasprm[:3] = [0.0, 0.0, -SPEED_GAIN_N_PER_MPS]
+        act.ctrlrange = [-60.0, 60.0]
+
+    def _sensors(self):
+        s = self.spec
+        for p in SENSOR_POSITIONS:
+            s.add_sensor(name=f"acc_{p}", type=mujoco.mjtSensor.mjSENS_ACCELEROMETER,
+                         objtype=mujoco.mjtObj.mjOBJ_SITE, objname=f"sensor_{p}")
+        s.add_sensor(name="chassis_quat", type=mujoco.mjtSensor.mjSENS_FRAMEQUAT,
+                     objtype=mujoco.mjtObj.mjOBJ_XBODY, objname="chassis")
+        if not self.with_suspension:
+            return
+        for c, _, _ in CORNERS:
+            s.add_sensor(name=f"acc_wheel_{c}", type=mujoco.mjtSensor.mjSENS_ACCELEROMETER,
+                         objtype=mujoco.mjtObj.mjOBJ_SITE, objname=f"wheel_centre_{c}")
+            s.add_sensor(name=f"wheel_pos_{c}", type=mujoco.mjtSensor.mjSENS_FRAMEPOS,
+                         objtype=mujoco.mjtObj.mjOBJ_SITE, objname=f"wheel_centre_{c}",
+                         reftype=mujoco.mjtObj.mjOBJ_XBODY, refname="chassis")
+            s.add_sensor(name=f"tyre_defl_{c}", type=mujoco.mjtSensor.mjSENS_JOINTPOS,
+                         objtype=mujoco.mjtObj.mjOBJ_JOINT, objname=f"tyre_{c}")
+
+
+def _quat_between(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Unit quaternion rotating unit vector u onto v."""
+    if u @ v < -1.0 + 1e-12:
+        return np.array([0.0, 1.0, 0.0, 0.0])  # half turn about X
+    w = np.cross(u, v)
+    q = np.array([1.0 + float(u @ v), *w])
+    return q / np.linalg.norm(q)
+
+
+def build_body_only(vehicle: Vehicle, coupling=None):
+    """Body alone (core + lumps): for the free-free modal design and check."""
+    b = _Builder(vehicle, with_suspension=False, coupling=coupling, preloads=None)
+    return b.build(), b
+
+
+def build(vehicle: Vehicle, preloads: Preloads | None = None, road=None):
+    """Full vehicle spec, builder state (lumps, assets). Preloads None: unloaded springs."""
+    coupling = modal_coupling(vehicle)
+    b = _Builder(vehicle, with_suspension=True, coupling=coupling, preloads=preloads, road=road)
+    return b.build(), b
+
+
+def modal_coupling(vehicle: Vehicle) -> flexbody.ModalCoupling:
+    """Tune the lump couplings on the body-only model's mass matrix (from MuJoCo)."""
+    spec, b = build_body_only(vehicle)
+    model = spec.compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    m_full = np.zeros((model.nv, model.nv))
+    mujoco.mj_fullM(model, data, m_full)
+    col = 0 if vehicle.body["flex"]["target"] == "test" else 1
+    target = np.array([row[2 + col] for row in flexbody.TABLE14])
+    front, rear = vehicle.axle("front"), vehicle.axle("rear")
+    shapes = flexbody.intended_shapes(b.lumps, front.hardpoints["wheel_centre"][0], rear.hardpoints["wheel_centre"][0])
+    return flexbody.design(m_full, shapes, target, vehicle.body["flex"]["damping_ratio"])

@@ -1,0 +1,88 @@
+"""The generated vehicle: build, settle to static equilibrium, write MJCF, summarise."""
+from __future__ import annotations
+
+import shutil
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from ridesim.mjcf import builder, statics
+from ridesim.vehicle import Vehicle
+
+KEY_SETTLED = "settled"
+
+
+@dataclass
+class VehicleModel:
+    """A compiled full-vehicle model at static equilibrium (keyframe ``settled``)."""
+
+    vehicle: Vehicle
+    spec: mujoco.MjSpec
+    model: mujoco.MjModel
+    equilibrium: statics.Equilibrium
+    assets: dict[str, bytes]
+
+    @property
+    def file_stem(self) -> str:
+        return self.vehicle.name.replace("-", "_").replace(" ", "_")
+
+    def settled_data(self) -> mujoco.MjData:
+        data = mujoco.MjData(self.model)
+        mujoco.mj_resetDataKeyframe(self.model, data, self.model.key(KEY_SETTLED).id)
+        mujoco.mj_forward(self.model, data)
+        return data
+
+    def summary(self) -> dict:
+        m = self.model
+        data = self.settled_data()
+        chassis = m.body("chassis").id
+        wc_z = {c: float(data.site(f"wheel_centre_{c}").xpos[2]) for c, _, _ in builder.CORNERS}
+        return {
+            "name": self.vehicle.name,
+            "bodies": int(m.nbody - 1),
+            "dof": int(m.nv),
+            "equality_rows": int(sum(3 if t == mujoco.mjtEq.mjEQ_CONNECT else 1 for t in m.eq_type)),
+            "equalities": int(m.neq),
+            "total_mass_kg": float(m.body_subtreemass[chassis]),
+            "corner_loads_n": self.equilibrium.tyre_loads_n,
+            "static_strokes_mm": {k: float(v) for k, v in self.equilibrium.strokes_mm.items()},
+            "spring_preloads_n": {k: float(v) for k, v in self.equilibrium.preloads.spring_n.items()},
+            "wheel_centre_height_mm": {k: 1e3 * v for k, v in wc_z.items()},
+            "cg_height_mm": float(1e3 * data.subtree_com[chassis][2]),
+            "timestep_s": float(m.opt.timestep),
+        }
+
+
+def build_vehicle_model(vehicle: Vehicle, road=None, equilibrium: statics.Equilibrium | None = None) -> VehicleModel:
+    """Build and settle (or reuse a flat-road ``equilibrium``) the full vehicle."""
+    if equilibrium is None:
+        spec, b = builder.build(vehicle, statics.first_estimate(vehicle))
+        equilibrium = statics.solve(vehicle, spec.compile())
+    spec, b = builder.build(vehicle, equilibrium.preloads, road=road)
+    spec.add_key(name=KEY_SETTLED, qpos=equilibrium.qpos, ctrl=np.zeros(1))
+    model = spec.compile()
+    return VehicleModel(vehicle, spec, model, equilibrium, b.assets)
+
+
+def write(vm: VehicleModel, out_dir: str | Path) -> Path:
+    """Write <name>.xml and assets/ into ``out_dir`` atomically (all or nothing)."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    xml = vm.spec.to_xml()
+    tmp = Path(tempfile.mkdtemp(prefix=".generate.", dir=out))
+    try:
+        (tmp / "assets").mkdir()
+        for name, data in sorted(vm.assets.items()):
+            (tmp / "assets" / name).write_bytes(data)
+        (tmp / f"{vm.file_stem}.xml").write_text(xml)
+        mujoco.MjModel.from_xml_path(str(tmp / f"{vm.file_stem}.xml"))  # what we write must load
+        (out / "assets").mkdir(exist_ok=True)
+        for f in sorted((tmp / "assets").iterdir()):
+            f.replace(out / "assets" / f.name)
+        (tmp / f"{vm.file_stem}.xml").replace(out / f"{vm.file_stem}.xml")
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return out / f"{vm.file_stem}.xml"
