@@ -1,7 +1,7 @@
 <mujoco model="paper-sedan">
   <compiler angle="radian" meshdir="assets" inertiafromgeom="false"/>
 
-  <option timestep="0.0005" tolerance="1e-10" integrator="implicitfast" iterations="50"/>
+  <option timestep="0.0005" tolerance="1e-10" iterations="50"/>
 
   <size nkey="1"/>
 
@@ -20,7 +20,8 @@
   </asset>
 
   <worldbody>
-    <geom name="road" size="200 10 0.1" type="plane" conaffinity="0" condim="1" solref="0.001" solimp="0.99 0.999" material="asphalt"/>
+    <geom name="road" size="200 10 0.1" type="plane" contype="0" conaffinity="0" material="asphalt"/>
+    <site name="road_origin" size="0.01"/>
     <light name="sun" castshadow="false" pos="0 0 20" dir="0.282216 0.188144 -0.940721" type="directional"/>
     <body name="chassis" pos="0 0 0.0559054" quat="0.999994 0 -0.00333328 0">
       <inertial pos="2.99817 0.0207754 0.562079" quat="0.0210222 0.726727 0.0116952 0.686505" mass="748" diaginertia="1168.45 1071.42 354.661"/>
@@ -40,20 +41,16 @@
           <geom size="0.012 0.125" pos="-0.0075338 -0.0107626 -0.124308" quat="0.998614 -0.04311 0.030177 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.8 0.8 0.85 1"/>
           <body name="carrier_fl" pos="-0.032 -0.19 -0.531">
             <inertial pos="0 0 0" mass="14.4" diaginertia="0.12 0.12 0.06"/>
-            <joint name="strut_fl" type="slide" stiffness="28000" springref="-0.135435" damping="2800" pos="0.004 0.15 0.069" axis="0.0602704 0.0861006 0.994462"/>
+            <joint name="strut_fl" type="slide" stiffness="28000" springref="-0.135561" damping="2800" pos="0.004 0.15 0.069" axis="0.0602704 0.0861006 0.994462"/>
             <geom size="0.025 0.15" pos="0.0130406 0.162915 0.218169" quat="0.0526225 0.818097 -0.572668 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.3 0.3 0.35 1"/>
             <site name="lower_ball_joint_fl" size="0.008" pos="-0.008 0.034 -0.121"/>
             <site name="tie_rod_outer_fl" size="0.008" pos="0.131 0.069 0.009"/>
+            <site name="contact_fl" size="0.01" pos="0 0 -0.3234" rgba="0.9 0.2 0.2 1"/>
             <body name="wheel_fl">
               <inertial pos="0 0 0" mass="19" diaginertia="0.55 0.85 0.55"/>
               <joint name="wheel_spin_fl" axis="0 -1 0"/>
               <geom name="tyre_shape_fl" quat="0 1 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.08 0.08 1" mesh="tyre_front"/>
               <site name="wheel_centre_fl" size="0.01"/>
-            </body>
-            <body name="tyre_fl" pos="0 0 -0.3234">
-              <inertial pos="0 0 0" mass="0.25" diaginertia="0.0001 0.0001 0.0001"/>
-              <joint name="tyre_fl" type="slide" stiffness="200000" springref="-0.0201167" damping="150"/>
-              <geom name="follower_fl" size="0.004" pos="0 0 0.004" contype="0" condim="1" group="2" solref="0.001" solimp="0.99 0.999" rgba="0.9 0.2 0.2 1"/>
             </body>
           </body>
         </body>
@@ -87,16 +84,12 @@
           <site name="upper_lateral_outer_rl" size="0.008" pos="0.013 0.003 0.434"/>
           <site name="upper_trailing_outer_rl" size="0.008" pos="0.01 0.003 0.401"/>
           <site name="spring_lower_rl" size="0.008" pos="-0.001 0.108 -0.05"/>
+          <site name="contact_rl" size="0.01" pos="0 0 -0.2954" rgba="0.9 0.2 0.2 1"/>
           <body name="wheel_rl">
             <inertial pos="0 0 0" mass="18" diaginertia="0.5 0.8 0.5"/>
             <joint name="wheel_spin_rl" axis="0 -1 0"/>
             <geom name="tyre_shape_rl" quat="0 1 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.08 0.08 1" mesh="tyre_rear"/>
             <site name="wheel_centre_rl" size="0.01"/>
-          </body>
-          <body name="tyre_rl" pos="0 0 -0.2954">
-            <inertial pos="0 0 0" mass="0.25" diaginertia="0.0001 0.0001 0.0001"/>
-            <joint name="tyre_rl" type="slide" stiffness="200000" springref="-0.0147088" damping="150"/>
-            <geom name="follower_rl" size="0.004" pos="0 0 0.004" contype="0" condim="1" group="2" solref="0.001" solimp="0.99 0.999" rgba="0.9 0.2 0.2 1"/>
           </body>
         </body>
       </body>
@@ -121,20 +114,16 @@
           <geom size="0.012 0.125" pos="-0.0075338 0.0107626 -0.124308" quat="0.998614 0.04311 0.030177 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.8 0.8 0.85 1"/>
           <body name="carrier_fr" pos="-0.032 0.19 -0.531">
             <inertial pos="0 0 0" mass="14.4" diaginertia="0.12 0.12 0.06"/>
-            <joint name="strut_fr" type="slide" stiffness="28000" springref="-0.135456" damping="2800" pos="0.004 -0.15 0.069" axis="0.0602704 -0.0861006 0.994462"/>
+            <joint name="strut_fr" type="slide" stiffness="28000" springref="-0.135582" damping="2800" pos="0.004 -0.15 0.069" axis="0.0602704 -0.0861006 0.994462"/>
             <geom size="0.025 0.15" pos="0.0130406 -0.162915 0.218169" quat="0.0526225 -0.818097 -0.572668 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.3 0.3 0.35 1"/>
             <site name="lower_ball_joint_fr" size="0.008" pos="-0.008 -0.034 -0.121"/>
             <site name="tie_rod_outer_fr" size="0.008" pos="0.131 -0.069 0.009"/>
+            <site name="contact_fr" size="0.01" pos="0 0 -0.3234" rgba="0.9 0.2 0.2 1"/>
             <body name="wheel_fr">
               <inertial pos="0 0 0" mass="19" diaginertia="0.55 0.85 0.55"/>
               <joint name="wheel_spin_fr" axis="0 1 0"/>
               <geom name="tyre_shape_fr" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.08 0.08 1" mesh="tyre_front"/>
               <site name="wheel_centre_fr" size="0.01"/>
-            </body>
-            <body name="tyre_fr" pos="0 0 -0.3234">
-              <inertial pos="0 0 0" mass="0.25" diaginertia="0.0001 0.0001 0.0001"/>
-              <joint name="tyre_fr" type="slide" stiffness="200000" springref="-0.0201167" damping="150"/>
-              <geom name="follower_fr" size="0.004" pos="0 0 0.004" contype="0" condim="1" group="2" solref="0.001" solimp="0.99 0.999" rgba="0.9 0.2 0.2 1"/>
             </body>
           </body>
         </body>
@@ -168,16 +157,12 @@
           <site name="upper_lateral_outer_rr" size="0.008" pos="0.013 -0.003 0.434"/>
           <site name="upper_trailing_outer_rr" size="0.008" pos="0.01 -0.003 0.401"/>
           <site name="spring_lower_rr" size="0.008" pos="-0.001 -0.108 -0.05"/>
+          <site name="contact_rr" size="0.01" pos="0 0 -0.2954" rgba="0.9 0.2 0.2 1"/>
           <body name="wheel_rr">
             <inertial pos="0 0 0" mass="18" diaginertia="0.5 0.8 0.5"/>
             <joint name="wheel_spin_rr" axis="0 1 0"/>
             <geom name="tyre_shape_rr" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.08 0.08 1" mesh="tyre_rear"/>
             <site name="wheel_centre_rr" size="0.01"/>
-          </body>
-          <body name="tyre_rr" pos="0 0 -0.2954">
-            <inertial pos="0 0 0" mass="0.25" diaginertia="0.0001 0.0001 0.0001"/>
-            <joint name="tyre_rr" type="slide" stiffness="200000" springref="-0.0147088" damping="150"/>
-            <geom name="follower_rr" size="0.004" pos="0 0 0.004" contype="0" condim="1" group="2" solref="0.001" solimp="0.99 0.999" rgba="0.9 0.2 0.2 1"/>
           </body>
         </body>
       </body>
@@ -490,11 +475,11 @@
       <joint joint="flex_floor" coef="3.4191e-13"/>
       <joint joint="flex_steering" coef="-3.89984e-13"/>
     </fixed>
-    <spatial name="tie_rod_fl" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.412895">
+    <spatial name="tie_rod_fl" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.412946">
       <site site="tie_rod_inner_fl"/>
       <site site="tie_rod_outer_fl"/>
     </spatial>
-    <spatial name="tie_rod_fr" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.412903">
+    <spatial name="tie_rod_fr" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.412955">
       <site site="tie_rod_inner_fr"/>
       <site site="tie_rod_outer_fr"/>
     </spatial>
@@ -518,7 +503,7 @@
       <site site="upper_trailing_inner_rl"/>
       <site site="upper_trailing_outer_rl"/>
     </spatial>
-    <spatial name="spring_rl" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516371">
+    <spatial name="spring_rl" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516368">
       <site site="spring_lower_rl"/>
       <site site="spring_upper_rl"/>
     </spatial>
@@ -542,7 +527,7 @@
       <site site="upper_trailing_inner_rr"/>
       <site site="upper_trailing_outer_rr"/>
     </spatial>
-    <spatial name="spring_rr" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516381">
+    <spatial name="spring_rr" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516378">
       <site site="spring_lower_rr"/>
       <site site="spring_upper_rr"/>
     </spatial>
@@ -578,31 +563,67 @@
   </equality>
 
   <actuator>
+    <general name="tyre_fl" site="contact_fl" refsite="road_origin" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="200000" biasprm="0 -200000 -150"/>
+    <general name="tyre_fr" site="contact_fr" refsite="road_origin" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="200000" biasprm="0 -200000 -150"/>
+    <general name="tyre_rl" site="contact_rl" refsite="road_origin" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="200000" biasprm="0 -200000 -150"/>
+    <general name="tyre_rr" site="contact_rr" refsite="road_origin" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="200000" biasprm="0 -200000 -150"/>
     <general name="speed" site="chassis_cg" ctrlrange="-60 60" gear="-1" biastype="affine" gainprm="20000" biasprm="0 0 -20000"/>
   </actuator>
 
   <sensor>
-    <accelerometer site="sensor_driver" name="acc_driver"/>
-    <accelerometer site="sensor_floor" name="acc_floor"/>
-    <accelerometer site="sensor_steering" name="acc_steering"/>
-    <accelerometer site="sensor_vip" name="acc_vip"/>
-    <accelerometer site="sensor_passenger" name="acc_passenger"/>
+    <framelinvel objtype="site" objname="sensor_driver" name="vel_driver"/>
+    <framelinvel objtype="site" objname="sensor_floor" name="vel_floor"/>
+    <framelinvel objtype="site" objname="sensor_steering" name="vel_steering"/>
+    <framelinvel objtype="site" objname="sensor_vip" name="vel_vip"/>
+    <framelinvel objtype="site" objname="sensor_passenger" name="vel_passenger"/>
     <framequat objtype="xbody" objname="chassis" name="chassis_quat"/>
-    <accelerometer site="wheel_centre_fl" name="acc_wheel_fl"/>
+    <framelinvel objtype="site" objname="wheel_centre_fl" name="vel_wheel_fl"/>
     <framepos objtype="site" objname="wheel_centre_fl" reftype="xbody" refname="chassis" name="wheel_pos_fl"/>
-    <jointpos joint="tyre_fl" name="tyre_defl_fl"/>
-    <accelerometer site="wheel_centre_fr" name="acc_wheel_fr"/>
+
+    <actuatorfrc actuator="tyre_fl" name="tyre_load_fl"/>
+    <framelinvel objtype="site" objname="wheel_centre_fr" name="vel_wheel_fr"/>
     <framepos objtype="site" objname="wheel_centre_fr" reftype="xbody" refname="chassis" name="wheel_pos_fr"/>
-    <jointpos joint="tyre_fr" name="tyre_defl_fr"/>
-    <accelerometer site="wheel_centre_rl" name="acc_wheel_rl"/>
+
+    <actuatorfrc actuator="tyre_fr" name="tyre_load_fr"/>
+    <framelinvel objtype="site" objname="wheel_centre_rl" name="vel_wheel_rl"/>
     <framepos objtype="site" objname="wheel_centre_rl" reftype="xbody" refname="chassis" name="wheel_pos_rl"/>
-    <jointpos joint="tyre_rl" name="tyre_defl_rl"/>
-    <accelerometer site="wheel_centre_rr" name="acc_wheel_rr"/>
+
+    <actuatorfrc actuator="tyre_rl" name="tyre_load_rl"/>
+    <framelinvel objtype="site" objname="wheel_centre_rr" name="vel_wheel_rr"/>
     <framepos objtype="site" objname="wheel_centre_rr" reftype="xbody" refname="chassis" name="wheel_pos_rr"/>
-    <jointpos joint="tyre_rr" name="tyre_defl_rr"/>
+
+    <actuatorfrc actuator="tyre_rr" name="tyre_load_rr"/>
+    <framepos objtype="site" objname="lower_ball_joint_arm_fl" name="pos_lower_ball_joint_arm_fl"/>
+    <framepos objtype="site" objname="lower_ball_joint_fl" name="pos_lower_ball_joint_fl"/>
+
+    <tendonpos tendon="tie_rod_fl" name="length_tie_rod_fl"/>
+    <framepos objtype="site" objname="lower_ball_joint_arm_fr" name="pos_lower_ball_joint_arm_fr"/>
+    <framepos objtype="site" objname="lower_ball_joint_fr" name="pos_lower_ball_joint_fr"/>
+
+    <tendonpos tendon="tie_rod_fr" name="length_tie_rod_fr"/>
+
+    <tendonpos tendon="tie_rod_rl" name="length_tie_rod_rl"/>
+
+    <tendonpos tendon="lower_lateral_rl" name="length_lower_lateral_rl"/>
+
+    <tendonpos tendon="lower_trailing_rl" name="length_lower_trailing_rl"/>
+
+    <tendonpos tendon="upper_lateral_rl" name="length_upper_lateral_rl"/>
+
+    <tendonpos tendon="upper_trailing_rl" name="length_upper_trailing_rl"/>
+
+    <tendonpos tendon="tie_rod_rr" name="length_tie_rod_rr"/>
+
+    <tendonpos tendon="lower_lateral_rr" name="length_lower_lateral_rr"/>
+
+    <tendonpos tendon="lower_trailing_rr" name="length_lower_trailing_rr"/>
+
+    <tendonpos tendon="upper_lateral_rr" name="length_upper_lateral_rr"/>
+
+    <tendonpos tendon="upper_trailing_rr" name="length_upper_trailing_rr"/>
   </sensor>
 
   <keyframe>
-    <key name="settled" qpos="6.10552e-05 -2.2665e-07 0.0553942 0.999994 -4.51409e-08 -0.0033933 2.94749e-08 0.000207429 1 -3.28333e-07 2.91117e-07 6.69914e-08 4.02967e-06 -0.000119459 3.60161e-05 -1.14914e-05 0.00027306 -5.73311e-05 5.82567e-06 -0.000259118 1 3.44847e-06 4.717e-05 3.83503e-05 -2.57012e-05 -6.15014e-05 0.000395085 0.00049224 0.000266504 1 -3.85437e-06 -3.37321e-06 3.83872e-07 -4.82994e-05 0.000126788 3.09392e-05 -0.000137637 0.000231822 -4.93454e-05 -4.99965e-06 -0.000222987 1 -2.97078e-06 4.06048e-05 -3.30124e-05 3.88312e-05 -5.63521e-05 0.000424299 0.000451759 0.0001764 -0.000142688 -8.17091e-05 -8.13741e-05 -5.41691e-05 -7.79149e-05 -8.81897e-05"/>
+    <key name="settled" qpos="0.00117242 -2.12395e-07 0.0318241 0.99999 -4.29536e-08 -0.00440256 2.72371e-08 0.000207511 1 -1.74041e-06 1.52949e-06 2.19972e-07 2.17101e-05 -0.00213553 -6.1877e-05 0.000272778 -5.72449e-05 5.81698e-06 -0.000258727 1 3.4404e-06 4.71004e-05 3.82935e-05 -0.00204437 0.00039486 0.000491858 0.00026658 1 -2.44217e-06 -2.13695e-06 2.32086e-07 -3.06414e-05 0.00214286 -8.73136e-05 0.000231542 -4.92618e-05 -4.99127e-06 -0.000222608 1 -2.96284e-06 4.05374e-05 -3.29573e-05 0.00205752 0.000424068 0.00045138 0.000176318 -0.000142604 -8.16293e-05 -8.13458e-05 -5.41421e-05 -7.78644e-05 -8.81337e-05"/>
   </keyframe>
 </mujoco>

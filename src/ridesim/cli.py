@@ -154,6 +154,88 @@ def cmd_modal(args) -> int:
     return 0
 
 
+def cmd_design_matrix(args) -> int:
+    from ridesim import design, design_report, files
+
+    ax = _vehicle(args).axle(args.axle)
+    step = design.DEFAULT_STEP_MM if args.step is None else args.step
+    if not (np.isfinite(step) and step > 0):
+        raise UserError(f"--step: found {args.step}, expected a positive step in mm (e.g. 0.05)")
+    if args.step is not None and args.method != "fd":
+        raise UserError("--step applies to --method fd only (the ift method is exact)")
+    dps = design.axle_dps(ax, args.dp_set)
+    dm = design.sdf_design_matrix(ax, args.method, step, dps)
+    cl, dom = design.classify(dm), design.dominant_dps(dm)
+    if args.output:
+        files.write_text(args.output, dm.to_csv())
+    if args.plot:
+        design_report.plot_matrix(args.plot, dm, cl, dom)
+    if args.sensitivities:
+        files.write_text(args.sensitivities, design.sdf_sensitivities(ax, dps).to_csv())
+    checks = design.step_convergence(ax, dps=dps) if args.step_check else None
+    if args.json:
+        if checks:
+            print(design_report.step_table(checks), file=sys.stderr)
+        _emit_json(dm.as_json())
+        return 0
+    print(design_report.matrix_report(dm, cl, dom, design.matrix_type(dm), checks))
+    return 0
+
+
+def cmd_design(args) -> int:
+    from ridesim import design, design_report, files, vehicle
+
+    v = _vehicle(args)
+    if args.max_iter < 1:
+        raise UserError(f"--max-iter: found {args.max_iter}, expected >= 1")
+    study = design.sdf_study(v.axle(args.axle), args.groups, args.strategy, args.limit_mm, args.max_iter,
+                             args.dp_set)
+    if args.output:
+        text = design.vehicle_toml(v, study)
+        vehicle.parse(text, args.output)  # the designed vehicle must be a valid vehicle file
+        files.write_text(args.output, text)
+    if args.plot:
+        design_report.plot_trace(args.plot, study.result)
+    if args.json:
+        _emit_json(design_report.study_json(study, args.output))
+        return 0
+    print(design_report.study_text(study, args.output))
+    return 0
+
+
+def _run_spec(args):
+    from ridesim.ride import RunSpec
+
+    return RunSpec(road=args.road, speed_kph=args.speed, duration_s=args.duration, tyre=args.tyre,
+                   timestep_s=args.timestep)
+
+
+def cmd_simulate(args) -> int:
+    from ridesim import ride, ride_report
+
+    v = _vehicle(args)
+    spec = _run_spec(args)
+    print(f"simulating {v.name}: {spec.road} at {spec.speed_kph:g} km/h for {spec.duration_s:g} s "
+          f"({spec.tyre} tyre, dt {spec.timestep_s * 1e3:g} ms)", file=sys.stderr)
+    result = ride.simulate(v, spec)
+    result.save(args.output)
+    if args.csv:
+        ride_report.write_csv(args.csv, result)
+    if args.plot:
+        ride_report.plot(args.plot, result, f"{v.name}: {spec.road} at {spec.speed_kph:g} km/h")
+    if args.json:
+        iso = result.comfort()
+        _emit_json({"road": spec.road, "speed_kph": spec.speed_kph, "rmsi_mean": result.rmsi_means(),
+                    "units": "m/s^2", "time_history": str(args.output),
+                    "iso2631_wk": {p: {k: iso[p][k] for k in ("a_w", "vdv", "mtvv")} for p in iso},
+                    "window_s": list(result.window),
+                    "max_link_violation_mm": result.max_link_violation_m * 1e3})
+        return 0
+    print(ride_report.table(result))
+    print(f"saved run: {args.output} (window {result.window[0]:g}..{result.window[1]:g} s)")
+    return 0
+
+
 # --- parser ----------------------------------------------------------------------------
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="ridesim", description="Full-vehicle ride simulation and "
@@ -188,6 +270,49 @@ def build_parser() -> argparse.ArgumentParser:
 
     mo = add("modal", cmd_modal, "free-free modes of the generated body against Table 14")
     mo.add_argument("--json", action="store_true")
+
+    dmx = add("design-matrix", cmd_design_matrix, "design matrix (Eq. 6) A_ij = dFR_i/dDP_j, classified")
+    dmx.add_argument("--kind", choices=("sdf",), default="sdf",
+                     help="sdf: performance indices of the SDFs (ride matrices come with the ride runs)")
+    dmx.add_argument("--axle", choices=("front", "rear"), default="front")
+    dmx.add_argument("--method", choices=("ift", "fd"), default="ift",
+                     help="ift: exact implicit-function derivative (default); fd: central differences")
+    dmx.add_argument("--step", type=float, default=None, metavar="MM",
+                     help="finite-difference step, mm (default 0.05)")
+    dmx.add_argument("--dp-set", choices=("paper", "all"), default=None, help="default: the vehicle file's")
+    dmx.add_argument("--step-check", action="store_true", help="also print the FD step-convergence table")
+    dmx.add_argument("-o", "--output", metavar="FILE.csv", help="write the matrix as CSV")
+    dmx.add_argument("--plot", metavar="FILE.png", help="heat map with strong/normal/weak marks (Tables 8/9)")
+    dmx.add_argument("--sensitivities", metavar="FILE.csv",
+                     help="write the raw curve sensitivities dC/dDP per stroke point (exact, IFT) as CSV")
+    dmx.add_argument("--json", action="store_true", help='print {"frs", "dps", "matrix"} on stdout')
+
+    ds = add("design", cmd_design, "axiomatic design: classification, new DPs, order, sequential design (Eq. 9)")
+    ds.add_argument("--axle", choices=("front", "rear"), default="front")
+    ds.add_argument("--groups", default="paper", metavar="paper|dominant|all|SPEC",
+                    help="new DPs: paper (Tables 10/11), dominant (one DP per FR), all (every DP), or e.g. "
+                         "'DP3-DP6; DP20; DP12+DP15@FR3' (default: paper)")
+    ds.add_argument("--strategy", choices=("simultaneous", "sequence"), default="simultaneous",
+                    help="simultaneous: Eq. 9 over all new DPs; sequence: forward substitution in design order")
+    ds.add_argument("--limit-mm", type=float, default=20.0, help="hardpoint move limit per coordinate, mm")
+    ds.add_argument("--max-iter", type=int, default=30)
+    ds.add_argument("--dp-set", choices=("paper", "all"), default=None, help="default: the vehicle file's")
+    ds.add_argument("-o", "--output", metavar="FILE.toml", help="write the designed vehicle file")
+    ds.add_argument("--plot", metavar="FILE.png", help="trace of each FR against the iteration (Figs. 5/6)")
+    ds.add_argument("--json", action="store_true")
+
+    sm = add("simulate", cmd_simulate, "ride run (default: the paper's 10 x 10 mm bar at 40 km/h) and comfort metrics")
+    sm.add_argument("--road", default="bar", help="road spec, e.g. bar, bar:height_mm=10,length_mm=10, "
+                    "haversine:height_mm=20,length_mm=300, iso8608:class=C,seed=1, csv:path=road.csv")
+    sm.add_argument("--speed", type=float, default=40.0, metavar="KPH")
+    sm.add_argument("--duration", type=float, default=3.0, metavar="S")
+    sm.add_argument("--tyre", choices=("envelope", "point"), default="envelope",
+                    help="tandem-cam enveloping tyre (default) or a point follower")
+    sm.add_argument("--timestep", type=float, default=0.0005, metavar="S")
+    sm.add_argument("-o", "--output", default="ridesim_run.npz", metavar="FILE.npz", help="saved run")
+    sm.add_argument("--csv", metavar="FILE.csv", help="summary table as CSV")
+    sm.add_argument("--plot", metavar="FILE.png", help="time histories and RMSI(t)")
+    sm.add_argument("--json", action="store_true")
 
     vh = sub.add_parser("vehicle", help="export or check a vehicle file")
     vsub = vh.add_subparsers(dest="action", required=True)

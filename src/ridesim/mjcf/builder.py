@@ -13,9 +13,9 @@ Layout of the generated model (names fixed by DESIGN.md section 2):
   sites); tie rod = spatial tendon held at its length by a tendon equality.
 - Five-link corner: ``carrier_<c>`` with 3 slides and a ball joint; five spatial-tendon
   links with tendon equalities; spring/damper = a spatial tendon.
-- ``wheel_<c>``: spin hinge on the carrier. ``tyre_<c>``: a light follower on a radial
-  slide with the tyre's stiffness and damping, carrying a small frictionless sphere
-  that rides on the road (the explicit tyre spring of DESIGN.md section 5).
+- ``wheel_<c>``: spin hinge on the carrier. Tyre: actuator ``tyre_<c>`` at the contact
+  site ``contact_<c>``, a radial spring-damper to the road height under that wheel,
+  fed as control (see ride.py): no contact, no Python callback, push-only.
 """
 from __future__ import annotations
 
@@ -30,13 +30,9 @@ from ridesim.vehicle import Axle, Vehicle, si
 CORNERS = (("fl", "front", -1.0), ("fr", "front", 1.0), ("rl", "rear", -1.0), ("rr", "rear", 1.0))
 TIMESTEP_S = 0.0005
 GRAVITY = 9.81
-FOLLOWER_KG = 0.25  # tyre follower (tread band) mass, light so contact softness does not matter
-FOLLOWER_RADIUS_M = 0.004
 STRUT_ROD_FRACTION = 0.1  # of the front carrier mass, carried by the strut rod (needs real mass)
 EQ_SOLREF = (0.001, 1.0)  # 1 ms time constant: implicitfast's floor of 2 steps at 0.5 ms
 EQ_SOLIMP = (0.9999, 0.9999, 0.001, 0.5, 2.0)
-CONTACT_SOLREF = (0.001, 1.0)
-CONTACT_SOLIMP = (0.99, 0.999, 0.001, 0.5, 2.0)
 SPEED_GAIN_N_PER_MPS = 20000.0
 SENSOR_POSITIONS = ("driver", "floor", "steering", "vip", "passenger")
 
@@ -50,10 +46,9 @@ def mirror(p, sign: float) -> np.ndarray:
 
 @dataclass
 class Preloads:
-    """Spring preloads per corner (N, compression) and static tyre loads (N)."""
+    """Spring preloads per corner (N, compression)."""
 
     spring_n: dict[str, float] = field(default_factory=dict)
-    tyre_n: dict[str, float] = field(default_factory=dict)
 
 
 @dataclass
@@ -122,7 +117,7 @@ class _Builder:
         s.meshdir = "assets"
         opt = s.option
         opt.timestep = TIMESTEP_S
-        opt.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+        opt.integrator = mujoco.mjtIntegrator.mjINT_EULER
         opt.solver = mujoco.mjtSolver.mjSOL_NEWTON
         opt.iterations = 50
         opt.tolerance = 1e-10
@@ -169,12 +164,26 @@ class _Builder:
         mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = "grid"
         s.worldbody.add_light(name="sun", pos=[0, 0, 20], dir=[0.3, 0.2, -1],
                               type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, castshadow=False)
-        if self.road is None:
-            s.worldbody.add_geom(name="road", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[200, 10, 0.1],
-                                 material="asphalt", contype=1, conaffinity=0, condim=1,
-                                 solref=CONTACT_SOLREF, solimp=CONTACT_SOLIMP)
-        else:
-            self.road.add_to(s, material="asphalt", solref=CONTACT_SOLREF, solimp=CONTACT_SOLIMP)
+        s.worldbody.add_site(name="road_origin", size=[0.01] * 3)
+        s.worldbody.add_geom(name="road", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[200, 10, 0.1],
+                             material="asphalt", contype=0, conaffinity=0)
+        if self.road is not None:
+            self._road_features()
+
+    def _road_features(self):
+        """Visual blocks for discrete road features (the physics reads the profile, not these)."""
+        from ridesim import roads
+
+        r = self.road
+        pos, quat = chassis_pose(self.v)
+        rot = np.zeros(9)
+        mujoco.mju_quat2Mat(rot, quat)
+        x0 = (rot.reshape(3, 3) @ si(self.v.axle("front").hardpoints["tyre_contact"]) + pos)[0]
+        if isinstance(r, (roads.BarCleat, roads.HaversineBump)):
+            size, z = [0.5 * r.length, 1.2, 0.5 * r.rise], 0.5 * r.rise
+            self.spec.worldbody.add_geom(name="road_feature", type=mujoco.mjtGeom.mjGEOM_BOX, size=size,
+                                         pos=[x0 - r.position - 0.5 * r.length, 0.0, z], rgba=[0.9, 0.75, 0.1, 1],
+                                         contype=0, conaffinity=0)
 
     def _body_shell(self, ch):
         name, data = meshes.body_shell(self.v)
@@ -327,18 +336,18 @@ class _Builder:
         wheel.add_site(name=f"wheel_centre_{c}", size=[0.01] * 3)
         down = np.array([0.0, 0.0, -1.0]) + a[2] * a
         down /= np.linalg.norm(down)
-        contact = si(corner.radius) * down
-        tyre = car.add_body(name=f"tyre_{c}", pos=contact)
-        jt = tyre.add_joint(name=f"tyre_{c}", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1])
-        k = axle.tyre.stiffness_n_per_mm * 1e3
-        jt.stiffness = [k, 0.0, 0.0]
-        jt.damping = [axle.tyre.damping_ns_per_m, 0.0, 0.0]
-        jt.springref = -self.preloads.tyre_n.get(c, 0.0) / k
-        tyre.explicitinertial = True
-        tyre.mass, tyre.ipos, tyre.inertia = FOLLOWER_KG, [0.0, 0.0, 0.0], [1e-4, 1e-4, 1e-4]
-        tyre.add_geom(name=f"follower_{c}", type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[FOLLOWER_RADIUS_M, 0, 0],
-                      pos=[0, 0, FOLLOWER_RADIUS_M], contype=0, conaffinity=1, condim=1,
-                      solref=CONTACT_SOLREF, solimp=CONTACT_SOLIMP, rgba=[0.9, 0.2, 0.2, 1], group=2)
+        car.add_site(name=f"contact_{c}", pos=si(corner.radius) * down, size=[0.01] * 3, rgba=[0.9, 0.2, 0.2, 1])
+        # tyre: radial spring-damper from the contact point to the road under it (world Z);
+        # ctrl = road height + (c/k) road velocity, so force = k (z_road - z) + c (dz_road - dz);
+        # it can push but not pull (lift-off).
+        k, damp = axle.tyre.stiffness_n_per_mm * 1e3, axle.tyre.damping_ns_per_m
+        act = self.spec.add_actuator(name=f"tyre_{c}", trntype=mujoco.mjtTrn.mjTRN_SITE, target=f"contact_{c}",
+                                     refsite="road_origin", gear=[0, 0, 1, 0, 0, 0])
+        act.gaintype, act.biastype = mujoco.mjtGain.mjGAIN_FIXED, mujoco.mjtBias.mjBIAS_AFFINE
+        act.gainprm[0] = k
+        act.biasprm[:3] = [0.0, -k, -damp]
+        act.forcelimited = True
+        act.forcerange = [0.0, 1e6]
 
     def _lump_pos(self, body) -> np.ndarray:
         name = body.name.removeprefix("lump_")
@@ -355,21 +364,31 @@ class _Builder:
 
     def _sensors(self):
         s = self.spec
+        # world-frame velocities; ride.py differentiates them (cheaper than accelerometers,
+        # which make MuJoCo run its post-constraint RNE pass every step)
         for p in SENSOR_POSITIONS:
-            s.add_sensor(name=f"acc_{p}", type=mujoco.mjtSensor.mjSENS_ACCELEROMETER,
+            s.add_sensor(name=f"vel_{p}", type=mujoco.mjtSensor.mjSENS_FRAMELINVEL,
                          objtype=mujoco.mjtObj.mjOBJ_SITE, objname=f"sensor_{p}")
         s.add_sensor(name="chassis_quat", type=mujoco.mjtSensor.mjSENS_FRAMEQUAT,
                      objtype=mujoco.mjtObj.mjOBJ_XBODY, objname="chassis")
         if not self.with_suspension:
             return
         for c, _, _ in CORNERS:
-            s.add_sensor(name=f"acc_wheel_{c}", type=mujoco.mjtSensor.mjSENS_ACCELEROMETER,
+            s.add_sensor(name=f"vel_wheel_{c}", type=mujoco.mjtSensor.mjSENS_FRAMELINVEL,
                          objtype=mujoco.mjtObj.mjOBJ_SITE, objname=f"wheel_centre_{c}")
             s.add_sensor(name=f"wheel_pos_{c}", type=mujoco.mjtSensor.mjSENS_FRAMEPOS,
                          objtype=mujoco.mjtObj.mjOBJ_SITE, objname=f"wheel_centre_{c}",
                          reftype=mujoco.mjtObj.mjOBJ_XBODY, refname="chassis")
-            s.add_sensor(name=f"tyre_defl_{c}", type=mujoco.mjtSensor.mjSENS_JOINTPOS,
-                         objtype=mujoco.mjtObj.mjOBJ_JOINT, objname=f"tyre_{c}")
+            s.add_sensor(name=f"tyre_load_{c}", type=mujoco.mjtSensor.mjSENS_ACTUATORFRC,
+                         objtype=mujoco.mjtObj.mjOBJ_ACTUATOR, objname=f"tyre_{c}")
+        for eq in self.spec.equalities:
+            if eq.type == mujoco.mjtEq.mjEQ_TENDON:
+                s.add_sensor(name=f"length_{eq.name}", type=mujoco.mjtSensor.mjSENS_TENDONPOS,
+                             objtype=mujoco.mjtObj.mjOBJ_TENDON, objname=eq.name1)
+            else:  # ball joint: both anchor sites, world frame
+                for site in (eq.name1, eq.name2):
+                    s.add_sensor(name=f"pos_{site}", type=mujoco.mjtSensor.mjSENS_FRAMEPOS,
+                                 objtype=mujoco.mjtObj.mjOBJ_SITE, objname=site)
 
 
 def _quat_between(u: np.ndarray, v: np.ndarray) -> np.ndarray:

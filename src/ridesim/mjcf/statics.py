@@ -31,7 +31,7 @@ class StaticsError(UserError):
 
 def unsprung_kg(vehicle: Vehicle, axle_name: str) -> float:
     m = vehicle.axle(axle_name).masses
-    return m["carrier_kg"] + m["wheel_kg"] + m.get("lower_arm_kg", 0.0) + builder.FOLLOWER_KG
+    return m["carrier_kg"] + m["wheel_kg"] + m.get("lower_arm_kg", 0.0)
 
 
 def corner_loads(vehicle: Vehicle) -> dict[str, float]:
@@ -54,7 +54,7 @@ def corner_loads(vehicle: Vehicle) -> dict[str, float]:
 def first_estimate(vehicle: Vehicle) -> builder.Preloads:
     """Preloads from rigid statics and the motion ratio at design (virtual work)."""
     loads = corner_loads(vehicle)
-    out = builder.Preloads(tyre_n=dict(loads))
+    out = builder.Preloads()
     for c, axle_name, _ in builder.CORNERS:
         axle = vehicle.axle(axle_name)
         corner = axle.corner()
@@ -159,9 +159,5 @@ def solve(vehicle: Vehicle, model: mujoco.MjModel) -> Equilibrium:
     """Settle the model (already built with ``first_estimate`` preloads) at zero stroke."""
     preloads = first_estimate(vehicle)
     data, strokes, preloads = equilibrate(vehicle, model, preloads)
-    loads = {}
-    for c, _, _ in builder.CORNERS:
-        j = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, f"tyre_{c}")
-        a = model.jnt_qposadr[j]
-        loads[c] = float(model.jnt_stiffness[j] * (data.qpos[a] - model.qpos_spring[a]))  # compression
+    loads = {c: float(data.actuator_force[model.actuator(f"tyre_{c}").id]) for c, _, _ in builder.CORNERS}
     return Equilibrium(preloads, strokes, data.qpos.copy(), loads)

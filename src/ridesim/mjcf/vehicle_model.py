@@ -62,7 +62,7 @@ def build_vehicle_model(vehicle: Vehicle, road=None, equilibrium: statics.Equili
         spec, b = builder.build(vehicle, statics.first_estimate(vehicle))
         equilibrium = statics.solve(vehicle, spec.compile())
     spec, b = builder.build(vehicle, equilibrium.preloads, road=road)
-    spec.add_key(name=KEY_SETTLED, qpos=equilibrium.qpos, ctrl=np.zeros(1))
+    spec.add_key(name=KEY_SETTLED, qpos=equilibrium.qpos, ctrl=np.zeros(len(spec.actuators)))
     model = spec.compile()
     return VehicleModel(vehicle, spec, model, equilibrium, b.assets)
 

@@ -1,0 +1,226 @@
+"""Ride runs: a road, a speed and a duration -> time histories of the generated car.
+
+A run starts from the flat-road static equilibrium (keyframe ``settled``) with every
+body moving at the forward speed, so it starts at rest in the car's frame; the first
+``settle_s`` seconds are outside the metrics window all the same. A velocity servo on
+the chassis holds the speed. The step loop is ``mujoco.rollout`` (no Python callback).
+"""
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+from mujoco import rollout
+
+from ridesim import metrics
+from ridesim.errors import UserError
+from ridesim.files import atomic_path
+from ridesim.mjcf import builder, statics, vehicle_model
+from ridesim.road_input import road_input
+from ridesim.vehicle import Vehicle, si
+
+POSITIONS = builder.SENSOR_POSITIONS
+TYRE_MODELS = ("envelope", "point")
+MAX_LINK_VIOLATION_M = 0.005  # beyond this a run is a runaway, not a result
+
+
+class RunError(UserError):
+    """A run that diverged or cannot be set up; the message names the time and cause."""
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """What to run. The default is the paper's test: 10 x 10 mm bar at 40 km/h for 3 s."""
+
+    road: str | dict = "bar"
+    speed_kph: float = 40.0
+    duration_s: float = 3.0
+    settle_s: float = 0.25
+    tyre: str = "envelope"
+    timestep_s: float = builder.TIMESTEP_S
+
+    def __post_init__(self):
+        if self.tyre not in TYRE_MODELS:
+            raise RunError(f"tyre model: found {self.tyre!r}, expected one of {', '.join(TYRE_MODELS)}")
+        for name, lo, hi in (("speed_kph", 1.0, 250.0), ("duration_s", 0.1, 120.0), ("settle_s", 0.0, 10.0),
+                             ("timestep_s", 1e-5, 0.005)):
+            v = getattr(self, name)
+            if not (np.isfinite(v) and lo <= v <= hi):
+                raise RunError(f"{name}: found {v!r}, expected a number in {lo:g}..{hi:g}")
+        if self.settle_s >= self.duration_s:
+            raise RunError(f"settle_s ({self.settle_s:g} s) must be shorter than duration_s ({self.duration_s:g} s)")
+
+    @property
+    def speed_mps(self) -> float:
+        return self.speed_kph / 3.6
+
+    def as_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+
+@dataclass
+class RunResult:
+    """Time histories of one run (SI). acc[position]: (N, 3) in chassis axes, gravity removed."""
+
+    spec: RunSpec
+    t: np.ndarray
+    acc: dict[str, np.ndarray]
+    window: tuple[float, float]
+    wheel_acc: dict[str, np.ndarray] = field(default_factory=dict)
+    tyre_load_n: dict[str, np.ndarray] = field(default_factory=dict)
+    stroke_mm: dict[str, np.ndarray] = field(default_factory=dict)
+    max_link_violation_m: float = 0.0
+
+    def rmsi_means(self, axis: int = 2) -> dict[str, float]:
+        """Mean RMSI (Eq. 10, dT = 0.04 s) over the window, per position (m/s^2)."""
+        return {p: metrics.rmsi_mean(self.t, self.acc[p][:, axis], window=self.window) for p in POSITIONS}
+
+    def comfort(self, weighting: str = "Wk") -> dict[str, dict]:
+        """ISO 2631-1 summary (a_w, VDV, MTVV, crest factor, label) per position, Z axis."""
+        return {p: metrics.summary(self.t, self.acc[p][:, 2], weighting, window=self.window) for p in POSITIONS}
+
+    def save(self, path) -> None:
+        """Write the run as .npz atomically (DESIGN.md section 2 names)."""
+        arrays = {"t": self.t, "window": np.array(self.window)}
+        arrays.update({f"acc_{p}": self.acc[p] for p in POSITIONS})
+        arrays.update({f"acc_wheel_{c}": a for c, a in self.wheel_acc.items()})
+        arrays.update({f"tyre_load_{c}": a for c, a in self.tyre_load_n.items()})
+        arrays.update({f"stroke_{c}": a for c, a in self.stroke_mm.items()})
+        arrays["spec_json"] = np.array(json.dumps(self.spec.as_dict()))
+        with atomic_path(path, suffix=".npz") as tmp:
+            with open(tmp, "wb") as fh:
+                np.savez(fh, **arrays)
+
+
+# --- set-up ----------------------------------------------------------------------------
+_EQUILIBRIA: dict[str, statics.Equilibrium] = {}
+
+
+def equilibrium(vehicle: Vehicle) -> statics.Equilibrium:
+    """Flat-road static equilibrium of a vehicle, computed once per process."""
+    key = hashlib.sha256(vehicle.to_toml().encode()).hexdigest()
+    if key not in _EQUILIBRIA:
+        spec, _ = builder.build(vehicle, statics.first_estimate(vehicle))
+        _EQUILIBRIA[key] = statics.solve(vehicle, spec.compile())
+    return _EQUILIBRIA[key]
+
+
+@dataclass
+class PreparedRun:
+    """A compiled model with its road, the initial state and the step count."""
+
+    spec: RunSpec
+    model: mujoco.MjModel
+    initial_state: np.ndarray
+    control: np.ndarray
+    nstep: int
+    link_refs: dict[str, float]
+    initial_sensors: np.ndarray
+
+
+def prepare(vehicle: Vehicle, spec: RunSpec = RunSpec()) -> PreparedRun:
+    eq = equilibrium(vehicle)
+    nstep = int(round(spec.duration_s / spec.timestep_s))
+    t_ctrl = np.arange(nstep) * spec.timestep_s
+    ri = road_input(vehicle, spec.road, spec.speed_mps, t_ctrl, spec.tyre)
+    vm = vehicle_model.build_vehicle_model(vehicle, road=ri.road, equilibrium=eq)
+    model = vm.model
+    model.opt.timestep = spec.timestep_s
+    data = vm.settled_data()
+    v = spec.speed_mps
+    data.qvel[:] = 0.0
+    data.qvel[0] = -v  # the whole car moves forward (-X); relative DOFs stay at rest
+    for c, axle_name, _ in builder.CORNERS:
+        j = model.joint(f"wheel_spin_{c}")
+        r = si(vehicle.axle(axle_name).design_radius_mm)
+        data.qvel[model.jnt_dofadr[j.id]] = -v / r * float(model.jnt_axis[j.id][1])
+    control = np.zeros((nstep, model.nu))
+    control[:, model.actuator("speed").id] = v
+    for c, _, _ in builder.CORNERS:
+        i = model.actuator(f"tyre_{c}").id
+        control[:, i] = ri.height[c] + model.actuator_biasprm[i, 2] / -model.actuator_gainprm[i, 0] * ri.rate[c]
+    data.ctrl[:] = control[0]
+    mujoco.mj_forward(model, data)
+    state = np.zeros(mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_FULLPHYSICS))
+    mujoco.mj_getState(model, data, state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    refs = {}
+    for i in range(model.nsensor):
+        name = model.sensor(i).name
+        if name.startswith("length_"):
+            refs[name] = float(data.sensordata[model.sensor_adr[i]])
+    return PreparedRun(spec, model, state, control[None], nstep, refs, data.sensordata.copy())
+
+
+# --- running and post-processing -------------------------------------------------------
+def _sensor(model, sensordata: np.ndarray, name: str) -> np.ndarray:
+    s = model.sensor(name)
+    return sensordata[:, s.adr[0]: s.adr[0] + s.dim[0]]
+
+
+def _acceleration(model, sd: np.ndarray, name: str, v0: np.ndarray, dt: float) -> np.ndarray:
+    """Chassis-axes acceleration (gravity excluded) from a world-velocity sensor: R^T dv/dt.
+
+    dv/dt over each step is the integrator's own acceleration; v0 is the velocity at t = 0.
+    """
+    vel = _sensor(model, sd, name)
+    acc = np.diff(np.vstack([v0, vel]), axis=0) / dt
+    quat = _sensor(model, sd, "chassis_quat")
+    rot = np.zeros(9)
+    for i, q in enumerate(quat):
+        mujoco.mju_quat2Mat(rot, q)
+        acc[i] = rot.reshape(3, 3).T @ acc[i]
+    return acc
+
+
+def link_violation(prep: PreparedRun, sd: np.ndarray) -> np.ndarray:
+    """Worst closure error (m) of the linkage at each step: SS link lengths and ball joints."""
+    model = prep.model
+    worst = np.zeros(len(sd))
+    for name, ref in prep.link_refs.items():
+        worst = np.maximum(worst, np.abs(_sensor(model, sd, name)[:, 0] - ref))
+    for i in range(model.neq):
+        if model.eq_type[i] == mujoco.mjtEq.mjEQ_CONNECT:
+            a = _sensor(model, sd, f"pos_{model.site(model.eq_obj1id[i]).name}")
+            b = _sensor(model, sd, f"pos_{model.site(model.eq_obj2id[i]).name}")
+            worst = np.maximum(worst, np.linalg.norm(a - b, axis=1))
+    return worst
+
+
+def execute(prep: PreparedRun, data: mujoco.MjData | None = None) -> np.ndarray:
+    """Roll the run out; returns sensordata (nstep x nsensordata)."""
+    data = data or mujoco.MjData(prep.model)
+    _, sd = rollout.rollout(prep.model, data, prep.initial_state[None], prep.control, nstep=prep.nstep)
+    return sd[0]
+
+
+def postprocess(prep: PreparedRun, sd: np.ndarray, vehicle: Vehicle) -> RunResult:
+    model, spec = prep.model, prep.spec
+    t = (np.arange(prep.nstep) + 1) * spec.timestep_s
+    bad = ~np.all(np.isfinite(sd), axis=1)
+    viol = link_violation(prep, np.where(bad[:, None], 0.0, sd))
+    runaway = bad | (viol > MAX_LINK_VIOLATION_M)
+    if runaway.any():
+        i = int(np.argmax(runaway))
+        cause = "non-finite state (NaN)" if bad[i] else f"linkage closure error {viol[i] * 1e3:.1f} mm"
+        raise RunError(f"run diverged at t = {t[i]:.4f} s: {cause}; try a smaller --timestep")
+    v0 = {n: prep.initial_sensors[model.sensor(n).adr[0]: model.sensor(n).adr[0] + 3] for n in
+          [f"vel_{p}" for p in POSITIONS] + [f"vel_wheel_{c}" for c, _, _ in builder.CORNERS]}
+    dt = spec.timestep_s
+    acc = {p: _acceleration(model, sd, f"vel_{p}", v0[f"vel_{p}"], dt) for p in POSITIONS}
+    wheel = {c: _acceleration(model, sd, f"vel_wheel_{c}", v0[f"vel_wheel_{c}"], dt) for c, _, _ in builder.CORNERS}
+    loads, strokes = {}, {}
+    for c, axle_name, sign in builder.CORNERS:
+        loads[c] = _sensor(model, sd, f"tyre_load_{c}")[:, 0].copy()
+        design_z = si(builder.mirror(vehicle.axle(axle_name).hardpoints["wheel_centre"], sign))[2]
+        strokes[c] = (_sensor(model, sd, f"wheel_pos_{c}")[:, 2] - design_z) * 1e3
+    return RunResult(spec, t, acc, (spec.settle_s, float(t[-1])), wheel, loads, strokes, float(viol.max()))
+
+
+def simulate(vehicle: Vehicle, spec: RunSpec = RunSpec()) -> RunResult:
+    """Build, run and post-process one ride run."""
+    prep = prepare(vehicle, spec)
+    return postprocess(prep, execute(prep), vehicle)
