@@ -27,6 +27,7 @@ from ridesim.templates import Joint, Template
 TOL_MM = 1e-10  # residual tolerance of every constraint, mm
 MAX_ITER = 25
 MIN_CONTINUATION_STEP_MM = 1e-3
+_COS_BRANCH = float(np.cos(0.2))  # a Newton result over 0.2 rad from its predictor: another branch
 
 
 class AssemblyError(UserError):
@@ -44,13 +45,27 @@ def skew(v: np.ndarray) -> np.ndarray:
 
 def rotation_from_vector(theta: np.ndarray) -> np.ndarray:
     """Rodrigues: rotation vectors (..., 3) rad -> rotation matrices (..., 3, 3)."""
-    angle = np.linalg.norm(theta, axis=-1)[..., None, None]
-    k = skew(theta)
+    theta = np.asarray(theta, dtype=float)
+    a2 = np.einsum("...i,...i->...", theta, theta)
+    angle = np.sqrt(a2)
     small = angle < 1e-8
     safe = np.where(small, 1.0, angle)
-    a = np.where(small, 1.0 - angle**2 / 6.0, np.sin(safe) / safe)
-    b = np.where(small, 0.5 - angle**2 / 24.0, (1.0 - np.cos(safe)) / safe**2)
-    return np.eye(3) + a * k + b * (k @ k)
+    a = np.where(small, 1.0 - a2 / 6.0, np.sin(safe) / safe)
+    b = np.where(small, 0.5 - a2 / 24.0, (1.0 - np.cos(safe)) / safe**2)
+    # I + a K + b K^2 with K = skew(theta), K^2 = theta theta^T - |theta|^2 I
+    out = (b[..., None] * theta)[..., :, None] * theta[..., None, :]
+    diag = 1.0 - b * a2
+    x, y, z = a * theta[..., 0], a * theta[..., 1], a * theta[..., 2]
+    out[..., 0, 0] += diag
+    out[..., 1, 1] += diag
+    out[..., 2, 2] += diag
+    out[..., 0, 1] -= z
+    out[..., 1, 0] += z
+    out[..., 0, 2] += y
+    out[..., 2, 0] -= y
+    out[..., 1, 2] -= x
+    out[..., 2, 1] += x
+    return out
 
 
 @dataclass(frozen=True)
@@ -91,6 +106,41 @@ class Linkage:
         self.hardpoints = hp
         self.p0 = hp["wheel_centre"].copy()
         self.joints = [self._geometry(j, hp) for j in self.template.joints]
+        self._stack_rows()
+
+    def _stack_rows(self) -> None:
+        """All joint rows as stacked arrays, so one set of vector operations gives them all.
+
+        Every joint row is g . (r - b) (times 1/2, minus l/2, for a length row) with r the
+        row's carrier point, b its body point and g: (r - b)/l for a length row (SS, first
+        SR row), the fixed bush axis (second SR row), minus the carrier's strut-axis normal
+        (SC rows). Its Jacobian row is [g, a x g] with a = r - p (a = b - p for SC rows).
+        """
+        local, body, normal, length = [], [], [], []
+        kind = []  # 0: length row, 1: fixed world normal, 2: normal fixed in the carrier
+        for g in self.joints:
+            k = g.joint.kind
+            if k in ("SS", "SR"):
+                local.append(g.carrier_local), body.append(g.body_point), normal.append(np.zeros(3))
+                length.append(g.length), kind.append(0)
+                if k == "SR":
+                    local.append(g.carrier_local), body.append(g.body_point), normal.append(g.axis)
+                    length.append(0.0), kind.append(1)
+            else:
+                for e in g.axis:
+                    local.append(g.carrier_local), body.append(g.body_point), normal.append(e)
+                    length.append(0.0), kind.append(2)
+        kind_a = np.array(kind)
+        normal_a = np.array(normal)
+        self._row_local_t = np.array(local).T.copy()  # (3, 5) carrier points relative to p0 at design
+        self._row_body = np.array(body)  # (5, 3)
+        self._inv_len = np.where(kind_a == 0, 1.0 / np.where(kind_a == 0, length, 1.0), 0.0)[:, None]  # (5, 1)
+        self._fixed_normal = np.where((kind_a == 1)[:, None], normal_a, 0.0) if (kind_a == 1).any() else None
+        moving = kind_a == 2
+        self._moving_normal_t = np.where(moving[:, None], normal_a, 0.0).T.copy() if moving.any() else None
+        self._moving_mask = moving.astype(float)[:, None]  # (5, 1)
+        self._row_scale = np.where(kind_a == 0, 0.5, 1.0)
+        self._row_offset = np.where(kind_a == 0, 0.5 * np.array(length), 0.0)
 
     def _geometry(self, j: Joint, hp: dict[str, np.ndarray]) -> _JointGeometry:
         c = hp[j.points[0]]
@@ -117,39 +167,32 @@ class Linkage:
 
         Jacobian columns: the carrier variation (dp_x, dp_y, dp_z, dtheta_x, dtheta_y, dtheta_z).
         """
+        p, R = poses.p, poses.R
         n = len(poses.travel)
+        w = np.matmul(R, self._row_local_t).transpose(0, 2, 1)  # (N, 5, 3): r - p
+        d = w + (p[:, None, :] - self._row_body)  # r - b
+        g = d * self._inv_len
+        if self._fixed_normal is not None:
+            g += self._fixed_normal
+        if self._moving_normal_t is not None:
+            g -= np.matmul(R, self._moving_normal_t).transpose(0, 2, 1)
         res = np.empty((n, 6))
-        jac = np.zeros((n, 6, 6)) if with_jacobian else None
-        row = 0
-        for g in self.joints:
-            r = poses.point(g.carrier_local)
-            w = r - poses.p
-            if g.joint.kind in ("SS", "SR"):
-                d = r - g.body_point
-                res[:, row] = (np.einsum("ni,ni->n", d, d) - g.length**2) / (2.0 * g.length)
-                if with_jacobian:
-                    jac[:, row, :3] = d / g.length
-                    jac[:, row, 3:] = np.cross(w, d) / g.length
-                row += 1
-                if g.joint.kind == "SR":
-                    res[:, row] = d @ g.axis
-                    if with_jacobian:
-                        jac[:, row, :3] = g.axis
-                        jac[:, row, 3:] = np.cross(w, g.axis)
-                    row += 1
-            else:  # SC: top mount on the carrier's strut axis
-                dtop = g.body_point - r
-                to_top = g.body_point - poses.p
-                for k in range(2):
-                    e = np.einsum("nij,j->ni", poses.R, g.axis[k])
-                    res[:, row] = np.einsum("ni,ni->n", e, dtop)
-                    if with_jacobian:
-                        jac[:, row, :3] = -e
-                        jac[:, row, 3:] = np.cross(e, to_top)
-                    row += 1
-        res[:, 5] = poses.p[:, 2] - (self.p0[2] + poses.travel)
-        if with_jacobian:
-            jac[:, 5, 2] = 1.0
+        np.einsum("nki,nki->nk", g, d, out=res[:, :5])
+        res[:, :5] *= self._row_scale
+        res[:, :5] -= self._row_offset
+        res[:, 5] = p[:, 2] - (self.p0[2] + poses.travel)
+        if not with_jacobian:
+            return res, None
+        if self._moving_normal_t is not None:
+            w = w - d * self._moving_mask  # SC rows: lever b - p = (r - p) - (r - b)
+        jac = np.zeros((n, 6, 6))
+        jac[:, :5, :3] = g
+        ax, ay, az = w[..., 0], w[..., 1], w[..., 2]
+        gx, gy, gz = g[..., 0], g[..., 1], g[..., 2]
+        jac[:, :5, 3] = ay * gz - az * gy
+        jac[:, :5, 4] = az * gx - ax * gz
+        jac[:, :5, 5] = ax * gy - ay * gx
+        jac[:, 5, 2] = 1.0
         return res, jac
 
     def joint_rows(self) -> list[tuple[Joint, slice]]:
@@ -172,38 +215,137 @@ class Linkage:
         rhs[:, 5, 0] = 1.0
         return np.linalg.solve(jac, rhs)[..., 0]
 
+    # --- derivatives with respect to hardpoints (design sensitivities) ---------------
+    def hardpoint_jacobian(self, poses: Poses, tangents: dict[str, np.ndarray]) -> np.ndarray:
+        """Phi_h: derivative (N, 6, M) of :meth:`residuals` along M hardpoint directions at fixed pose.
+
+        ``tangents`` maps hardpoint names to (M, 3) direction arrays in mm per unit (missing
+        names do not move). Analytic (forward-mode, written out): the derived design
+        quantities (link lengths, SR foot points and bush axes, the strut axis basis) move
+        with the hardpoints. The wheel centre (p0, the pose origin) must not move: it is not
+        a design parameter.
+        """
+        m = next(iter(tangents.values())).shape[0] if tangents else 0
+        if "wheel_centre" in tangents and np.any(tangents["wheel_centre"]):
+            raise ValueError("the wheel centre is the pose origin, not a design parameter")
+        zero = np.zeros((m, 3))
+        hp = self.hardpoints
+        R = poses.R
+        out = np.zeros((len(poses.travel), 6, m))
+
+        def t(name):
+            return tangents.get(name, zero)
+
+        row = 0
+        for g in self.joints:
+            j = g.joint
+            r = poses.point(g.carrier_local)  # (N, 3)
+            tc = t(j.points[0])
+            dr = np.einsum("nij,mj->nmi", R, tc)  # carrier point moves with the carrier
+            if j.kind == "SS":
+                c, b = hp[j.points[0]], hp[j.points[1]]
+                tb = t(j.points[1])
+                length = g.length
+                d = r - b
+                f = (np.einsum("ni,ni->n", d, d) - length**2) / (2.0 * length)
+                dl = (tc - tb) @ (c - b) / length  # (M,)
+                dd = dr - tb[None]
+                out[:, row] = np.einsum("ni,nmi->nm", d, dd) / length - dl[None] - f[:, None] * dl[None] / length
+                row += 1
+            elif j.kind == "SR":
+                c, a, e = hp[j.points[0]], hp[j.points[1]], hp[j.points[2]]
+                ta, te = t(j.points[1]), t(j.points[2])
+                u = e - a
+                big_l = np.linalg.norm(u)
+                h = u / big_l
+                v = c - a
+                hv = h @ v
+                length = g.length
+                tu = te - ta
+                th = (tu - np.outer(tu @ h, h)) / big_l  # (M, 3)
+                tv = tc - ta
+                thv = th @ v + tv @ h  # (M,)
+                tfoot = ta + th * hv + np.outer(thv, h)
+                tl = (tv @ v - hv * thv) / length
+                d = r - g.body_point
+                f1 = (np.einsum("ni,ni->n", d, d) - length**2) / (2.0 * length)
+                dd = dr - tfoot[None]
+                out[:, row] = np.einsum("ni,nmi->nm", d, dd) / length - tl[None] - f1[:, None] * tl[None] / length
+                out[:, row + 1] = dd @ h + d @ th.T
+                row += 2
+            else:  # SC
+                c, top = hp[j.points[0]], hp[j.points[1]]
+                ttop = t(j.points[1])
+                w0 = top - c
+                big_w = np.linalg.norm(w0)
+                u = w0 / big_w
+                helper = np.array([1.0, 0.0, 0.0]) if abs(u[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+                n1 = np.cross(u, helper)
+                nn1 = np.linalg.norm(n1)
+                e1 = n1 / nn1
+                tw = ttop - tc
+                tu = (tw - np.outer(tw @ u, u)) / big_w
+                tn1 = np.cross(tu, helper)
+                te1 = (tn1 - np.outer(tn1 @ e1, e1)) / nn1
+                te2 = np.cross(tu, e1) + np.cross(u, te1)
+                dtop = top - r  # (N, 3)
+                dtop_t = ttop[None] - dr  # (N, M, 3)
+                for k, te_k in enumerate((te1, te2)):
+                    ek_w = np.einsum("nij,j->ni", R, g.axis[k])
+                    tek_w = np.einsum("nij,mj->nmi", R, te_k)
+                    out[:, row] = np.einsum("nmi,ni->nm", tek_w, dtop) + np.einsum("ni,nmi->nm", ek_w, dtop_t)
+                    row += 1
+        # row 5 (stroke) does not depend on the hardpoints: p0 is fixed
+        return out
+
+    def pose_sensitivity(self, poses: Poses, tangents: dict[str, np.ndarray]) -> np.ndarray:
+        """Implicit-function theorem: d(dp, dtheta)/dh (N, M, 6) of solved poses at fixed stroke.
+
+        dq/dh = -Phi_q^-1 Phi_h with one factorisation of the (6 x 6) Newton Jacobian per stroke
+        point for all M directions; no re-solve. ``poses`` must be converged (from :meth:`solve`).
+        """
+        _, jac = self.residuals(poses)
+        phi_h = self.hardpoint_jacobian(poses, tangents)
+        return np.swapaxes(-np.linalg.solve(jac, phi_h), 1, 2)
+
     # --- Newton-Raphson ----------------------------------------------------------------
     def _newton(self, poses: Poses, max_iter: int = MAX_ITER):
         """Batched Newton-Raphson (Eq. 2). Returns poses, converged mask, residual max."""
+        travel = poses.travel
         p, R = poses.p.copy(), poses.R.copy()
-        active = np.ones(len(poses.travel), dtype=bool)
-        err = np.full(len(poses.travel), np.inf)
+        n = len(travel)
+        err = np.full(n, np.inf)
+        idx = None  # active points; None: all of them (no gather/scatter)
         for _ in range(max_iter):
-            idx = np.flatnonzero(active)
-            if idx.size == 0:
-                break
-            sub = Poses(poses.travel[idx], p[idx], R[idx])
+            sub = Poses(travel, p, R) if idx is None else Poses(travel[idx], p[idx], R[idx])
             res, jac = self.residuals(sub)
-            err[idx] = np.max(np.abs(res), axis=1)
-            done = err[idx] < TOL_MM
-            bad = ~np.isfinite(err[idx]) | (err[idx] > 1e3)
-            active[idx[done | bad]] = False
-            go = ~(done | bad)
+            e = np.max(np.abs(res), axis=1)
+            if idx is None:
+                err[:] = e
+            else:
+                err[idx] = e
+            go = (e >= TOL_MM) & (e <= 1e3)  # converged, diverged or NaN: stop
             if not go.any():
                 break
-            gi = idx[go]
+            if not go.all():
+                res, jac = res[go], jac[go]
+                idx = np.flatnonzero(go) if idx is None else idx[go]
             try:
-                step = -np.linalg.solve(jac[go], res[go][..., None])[..., 0]
+                step = -np.linalg.solve(jac, res[..., None])[..., 0]
             except np.linalg.LinAlgError:
-                step = -np.einsum("nij,nj->ni", np.linalg.pinv(jac[go]), res[go])
-            p[gi] += step[:, :3]
-            R[gi] = rotation_from_vector(step[:, 3:]) @ R[gi]
+                step = -np.einsum("nij,nj->ni", np.linalg.pinv(jac), res)
+            rot = rotation_from_vector(step[:, 3:])
+            if idx is None:
+                p += step[:, :3]
+                R = np.matmul(rot, R)
+            else:
+                p[idx] += step[:, :3]
+                R[idx] = np.matmul(rot, R[idx])
         else:
-            idx = np.flatnonzero(active)
-            if idx.size:
-                res, _ = self.residuals(Poses(poses.travel[idx], p[idx], R[idx]), with_jacobian=False)
-                err[idx] = np.max(np.abs(res), axis=1)
-        return Poses(poses.travel, p, R), err < TOL_MM, err
+            active = np.arange(n) if idx is None else idx
+            res, _ = self.residuals(Poses(travel[active], p[active], R[active]), with_jacobian=False)
+            err[active] = np.max(np.abs(res), axis=1)
+        return Poses(travel, p, R), err < TOL_MM, err
 
     def solve(self, travel) -> Poses:
         """Carrier poses at each stroke (mm). Raises AssemblyError where none exists."""
@@ -227,9 +369,8 @@ class Linkage:
     def _same_branch(poses: Poses, guess: Poses) -> np.ndarray:
         """Reject Newton results far from the predictor (a different assembly branch)."""
         dp = np.linalg.norm(poses.p - guess.p, axis=1)
-        rel = np.einsum("nji,njk->nik", guess.R, poses.R)
-        cos = np.clip((np.trace(rel, axis1=1, axis2=2) - 1.0) / 2.0, -1.0, 1.0)
-        return (dp < 0.25 * np.abs(poses.travel) + 5.0) & (np.arccos(cos) < 0.2)
+        cos = (np.einsum("nij,nij->n", guess.R, poses.R) - 1.0) / 2.0  # trace(Rg^T R) = 1 + 2 cos(angle)
+        return (dp < 0.25 * np.abs(poses.travel) + 5.0) & (cos > _COS_BRANCH)
 
     def _continue(self, poses: Poses, ok: np.ndarray) -> Poses:
         """Step-halving continuation out from the design to each stroke that failed."""
@@ -263,23 +404,53 @@ class Linkage:
         return Poses(poses.travel, p, R)
 
     def _assembly_error(self, target: float, reached: float, p: np.ndarray, R: np.ndarray) -> AssemblyError:
-        """Least-squares closest configuration at the target stroke; name the worst joint."""
-        cur = Poses(np.array([target]), p[None].copy(), R[None].copy())
-        for _ in range(50):
-            res, jac = self.residuals(cur)
-            w = np.ones(6)
-            w[5] = 1e3  # hold the stroke, spread the misfit over the joints
-            step = np.linalg.lstsq(jac[0] * w[:, None], -res[0] * w, rcond=None)[0]
-            cur = Poses(cur.travel, cur.p + step[:3], rotation_from_vector(step[3:]) @ cur.R)
-            if np.linalg.norm(step) < 1e-12:
-                break
-        res, _ = self.residuals(cur, with_jacobian=False)
-        worst_joint, worst = None, -1.0
-        for joint, rows in self.joint_rows():
-            r = float(np.max(np.abs(res[0, rows])))
-            if r > worst:
-                worst_joint, worst = joint, r
+        """Name the joint that cannot close at the target stroke, and by how much.
+
+        The closest configuration at the target stroke (stroke held exactly, least squares
+        over the other 5 coordinates, a descent method started where the linkage stopped)
+        gives each joint's residual; length rows are reported as |d| - l (mm). If that
+        finds an exact assembly, it lies on another branch that continuous motion from the
+        design cannot reach: the message then gives the misfit of moving on from the last
+        reached pose.
+        """
+        from scipy.optimize import least_squares
+
+        z = self.p0[2] + target
+
+        def pose(x: np.ndarray) -> Poses:
+            return Poses(np.array([target]), np.array([[p[0] + x[0], p[1] + x[1], z]]),
+                         (rotation_from_vector(x[2:]) @ R)[None])
+
+        def fun(x: np.ndarray) -> np.ndarray:
+            return self.residuals(pose(x), with_jacobian=False)[0][0, :5]
+
+        x0 = np.zeros(5)
+        with np.errstate(all="ignore"):
+            sol = least_squares(fun, x0, method="lm", x_scale="jac", xtol=1e-14, ftol=1e-14, gtol=1e-14,
+                                max_nfev=4000)
+        x = sol.x if np.all(np.isfinite(sol.fun)) else x0
+        joint, worst = self._worst_joint(fun(x))
+        if worst < 1e-6:
+            joint0, worst0 = self._worst_joint(fun(x0))
+            return AssemblyError(
+                f"no assembly at {target:+.1f} mm on the design position's branch: {joint0.label} {joint0.kind} "
+                f"constraint residual {worst0:.3g} mm when moved on from {reached:+.1f} mm, where the linkage "
+                f"locks up (an assembly exists there only on another branch)"
+            )
         return AssemblyError(
-            f"no assembly at {target:+.1f} mm: {worst_joint.label} {worst_joint.kind} constraint residual "
+            f"no assembly at {target:+.1f} mm: {joint.label} {joint.kind} constraint residual "
             f"{worst:.3g} mm (the linkage reaches {reached:+.1f} mm)"
         )
+
+    def _worst_joint(self, res: np.ndarray) -> tuple[Joint, float]:
+        """The joint with the largest residual (mm; length rows as |d| - l) of 5 joint rows."""
+        worst_joint, worst = None, -1.0
+        for g, (joint, rows) in zip(self.joints, self.joint_rows()):
+            r = np.abs(res[rows])
+            if joint.kind in ("SS", "SR"):  # (d.d - l^2) / (2 l) -> |d| - l
+                l = g.length
+                r[0] = abs(np.sqrt(max(l * l + 2.0 * l * res[rows.start], 0.0)) - l)
+            r = float(np.max(r))
+            if r > worst:
+                worst_joint, worst = joint, r
+        return worst_joint, worst

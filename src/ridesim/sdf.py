@@ -108,6 +108,71 @@ class Corner:
             out["roll_centre_height"] = contact[:, 1] * v_c[:, 1] / v_c[:, 2]
         return out
 
+    # --- derivatives with respect to hardpoints (design sensitivities) -------------------
+    def factor_tangents(self, poses: Poses, dq: np.ndarray, tangents: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        """Directional derivatives (N, M) of the five SDFs of :meth:`factors` (extras=False).
+
+        ``dq`` (N, M, 6): carrier variation (dp, dtheta) per unit of each of M directions;
+        ``tangents``: {hardpoint: (M, 3)} the hardpoint moves of the same directions (missing
+        names do not move). Gives dC/dq dq + dC/dh|q, analytic (chain rule written out).
+        NaN for kingpin offset and caster where the template has no steering axis.
+        """
+        m = dq.shape[1]
+        zero = np.zeros((m, 3))
+        dp, dth = dq[..., :3], dq[..., 3:]
+        a = np.einsum("nij,j->ni", poses.R, self.spin_axis0)  # (N, 3)
+        da = np.cross(dth, a[:, None, :])  # (N, M, 3)
+        deg = np.degrees(1.0)
+        out: dict[str, np.ndarray] = {
+            "toe": deg * (-a[:, 1:2] * da[..., 0] + a[:, 0:1] * da[..., 1]) / (a[:, 0:1] ** 2 + a[:, 1:2] ** 2),
+            "camber": deg * -da[..., 2] / np.sqrt(1.0 - a[:, 2:3] ** 2),
+            "wheelbase_change": -dp[..., 0] if self.axle == "front" else dp[..., 0].copy(),
+        }
+        steer = self.linkage.template.steering_axis
+        if steer is None:
+            out["kingpin_offset"] = np.full(dp.shape[:2], np.nan)
+            out["caster"] = np.full(dp.shape[:2], np.nan)
+            return out
+        # contact centre = p + radius * normalise((0, 0, -1) + a_z a)
+        g = np.array([0.0, 0.0, -1.0]) + a[:, 2:3] * a
+        gn = np.linalg.norm(g, axis=1)[:, None]
+        down = g / gn
+        dg = da[..., 2:3] * a[:, None, :] + a[:, None, 2:3] * da
+        ddown = (dg - np.einsum("nmi,ni->nm", dg, down)[..., None] * down[:, None, :]) / gn[:, None]
+        contact = poses.p + self.radius * down
+        dcontact = dp + self.radius * ddown
+
+        def point_and_tangent(name):
+            x = self._point(name, poses)
+            tx = tangents.get(name, zero)
+            if self.linkage.template.hardpoint(name).attach == "carrier":
+                return x, dp + np.cross(dth, (x - poses.p)[:, None, :]) + np.einsum("nij,mj->nmi", poses.R, tx)
+            return x, np.broadcast_to(tx, dp.shape)
+
+        lower, dlower = point_and_tangent(steer[0])
+        upper, dupper = point_and_tangent(steer[1])
+        kv = upper - lower
+        kn = np.linalg.norm(kv, axis=1)[:, None]
+        k = kv / kn
+        dkv = dupper - dlower
+        dk = (dkv - np.einsum("nmi,ni->nm", dkv, k)[..., None] * k[:, None, :]) / kn[:, None]
+        height = (contact[:, 2] - lower[:, 2])[:, None]  # (N, 1)
+        tpar = height / k[:, 2:3]
+        dtpar = ((dcontact[..., 2] - dlower[..., 2]) * k[:, 2:3] - height * dk[..., 2]) / k[:, 2:3] ** 2
+        dground_y = dlower[..., 1] + dk[..., 1] * tpar + k[:, 1:2] * dtpar
+        out["kingpin_offset"] = dcontact[..., 1] - dground_y
+        out["caster"] = deg * (k[:, 2:3] * dk[..., 0] - k[:, 0:1] * dk[..., 2]) / (k[:, 0:1] ** 2 + k[:, 2:3] ** 2)
+        return out
+
+    def sensitivities(self, poses: Poses, tangents: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        """Total derivatives dC/dh (N, M) of the SDF curves at fixed stroke (implicit function).
+
+        ``poses``: converged poses (from :meth:`solve`); ``tangents``: {hardpoint: (M, 3)}.
+        dC/dh = dC/dq dq/dh + dC/dh|q with dq/dh = -Phi_q^-1 Phi_h (no re-solve).
+        """
+        dq = self.linkage.pose_sensitivity(poses, tangents)
+        return self.factor_tangents(poses, dq, tangents)
+
     def _point(self, name: str, poses: Poses) -> np.ndarray:
         lk = self.linkage
         x = lk.hardpoints[name]

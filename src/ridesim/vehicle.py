@@ -175,7 +175,7 @@ class _Reader:
                 )
         for key in required:
             if key not in d:
-                raise VehicleError(f"{self.origin}: {_join(path, key)}: missing; expected {_describe(key)}")
+                raise VehicleError(f"{self.origin}: {_join(path, key)}: missing; expected {_describe(key, path)}")
         return d
 
     def number(self, d: dict, key: str, path: str, lo: float | None = None, hi: float | None = None,
@@ -221,10 +221,16 @@ def _join(path: str, key: str) -> str:
     return f"{path}.{key}" if path else key
 
 
-def _describe(key: str) -> str:
+def _describe(key: str, path: str = "") -> str:
+    if path.endswith(".hardpoints"):
+        return "the hardpoint as [x, y, z] in mm (right corner)"
     if key.endswith("_mm") and key not in ("travel_mm",):
         return "a value in mm"
-    return {"hardpoints": "a table of hardpoints", "suspension": "a suspension type"}.get(key, "a value")
+    return {"hardpoints": "a table of hardpoints", "suspension": "a suspension type",
+            "name": "the vehicle's name (a string)", "body": "a [body] table", "axles": "an [axles] table",
+            "sensors": "a [sensors] table", "front": "a table for the front axle", "rear": "a table for the rear axle",
+            "masses": "a table of masses", "spring": "a [spring] table", "tyre": "a [tyre] table",
+            "targets": "a table of target curves", "flex": "a [body.flex] table"}.get(key, "a value")
 
 
 def load(path: str | Path | None = None) -> Vehicle:
@@ -234,9 +240,12 @@ def load(path: str | Path | None = None) -> Vehicle:
         return parse(text, f"<built-in {BUILTIN_NAME}>")
     p = Path(path)
     try:
-        text = p.read_text()
+        text = p.read_text(encoding="utf-8")
     except OSError as e:
         raise VehicleError(f"{p}: cannot read the vehicle file ({e.strerror})") from None
+    except UnicodeDecodeError as e:
+        raise VehicleError(f"{p}: found a byte that is not UTF-8 text (at offset {e.start}); expected a TOML "
+                           "vehicle file (UTF-8)") from None
     return parse(text, str(p))
 
 
@@ -375,7 +384,8 @@ def _check_assembly(origin: str, v: Vehicle) -> None:
         try:
             lk.solve(np.array([-20.0, 20.0]))
         except AssemblyError as e:
-            raise VehicleError(f"{origin}: axles.{pos}.hardpoints: {e}") from None
+            raise VehicleError(f"{origin}: axles.{pos}.hardpoints: {e}; expected hardpoints whose linkage "
+                               "assembles over -20..+20 mm of wheel travel") from None
 
 
 def export_text(v: Vehicle) -> str:

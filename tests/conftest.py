@@ -1,0 +1,47 @@
+"""Shared fixtures: the built-in vehicle, its exported TOML text, and a CLI runner."""
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+from ridesim import vehicle
+
+
+@dataclass
+class CliResult:
+    returncode: int
+    stdout: str
+    stderr: str
+
+
+def run_cli(*args: str, cwd: Path | None = None, timeout: float = 120.0) -> CliResult:
+    """Run ``python -m ridesim ARGS`` in a fresh process (the installed package)."""
+    env = dict(os.environ, MPLBACKEND="Agg")
+    proc = subprocess.run([sys.executable, "-m", "ridesim", *map(str, args)], cwd=cwd, env=env,
+                          capture_output=True, text=True, timeout=timeout)
+    return CliResult(proc.returncode, proc.stdout, proc.stderr)
+
+
+@pytest.fixture(scope="session")
+def builtin() -> vehicle.Vehicle:
+    return vehicle.load()
+
+
+@pytest.fixture(scope="session")
+def exported_text(tmp_path_factory) -> str:
+    """The built-in vehicle as `ridesim vehicle export` writes it."""
+    path = tmp_path_factory.mktemp("export") / "paper_sedan.toml"
+    r = run_cli("vehicle", "export", path)
+    assert r.returncode == 0, r.stderr
+    return path.read_text()
+
+
+@pytest.fixture(scope="session")
+def cli():
+    """The CLI runner: ``cli("kinematics", "--json", cwd=tmp_path)``."""
+    return run_cli

@@ -1,0 +1,192 @@
+"""Vehicle files: malformed files rejected by the CLI with one clear line; TOML round trips.
+
+Every malformed file starts from `ridesim vehicle export` of the built-in vehicle with one
+edit, and goes through both `ridesim vehicle check FILE` and
+`ridesim kinematics --vehicle FILE -o out.csv` in a fresh process: exit code 2, one line on
+stderr naming the file, the key path and what was expected, no traceback, no output file.
+"""
+from __future__ import annotations
+
+import re
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+
+import numpy as np
+import pytest
+
+from ridesim import vehicle
+from ridesim.vehicle import VehicleError
+
+
+@dataclass(frozen=True)
+class Bad:
+    """One malformed file: replace ``old`` by ``new`` (first occurrence after ``after``)."""
+
+    old: str
+    new: str
+    expect: tuple[str, ...]  # fragments the one-line message must hold (key path, expected)
+    after: str = ""
+
+
+FRONT_TIE_INNER = "tie_rod_inner = [1915.0, 330.0, 264.0]"
+BAD_FILES = {
+    "unknown key (did you mean)": Bad(
+        "static_toe_deg = 0.0", "static_tow_deg = 0.0",
+        ("axles.front.static_tow_deg", "unknown key", "did you mean 'static_toe_deg'", "expected one of")),
+    "unknown table (did you mean)": Bad(
+        "[axles.rear.tyre]", "[axles.rear.tyres]",
+        ("axles.rear.tyres", "unknown key", "did you mean 'tyre'")),
+    "missing hardpoint": Bad(
+        "strut_top = [1756.0, 582.0, 787.0]\n", "",
+        ("axles.front.hardpoints.strut_top", "missing", "expected", "mm")),
+    "missing rear hardpoint": Bad(
+        "upper_trailing_inner = [4350.0, 561.0, 620.0]\n", "",
+        ("axles.rear.hardpoints.upper_trailing_inner", "missing", "expected")),
+    "wrong vector length": Bad(
+        "strut_top = [1756.0, 582.0, 787.0]", "strut_top = [1756.0, 582.0]",
+        ("axles.front.hardpoints.strut_top", "found [1756.0, 582.0]", "expected a list of 3 numbers")),
+    "nan coordinate": Bad(
+        "lower_ball_joint = [1716.0, 738.0, 135.0]", "lower_ball_joint = [nan, 738.0, 135.0]",
+        ("axles.front.hardpoints.lower_ball_joint", "nan", "expected a list of 3 finite numbers")),
+    "infinite mass": Bad(
+        "mass_kg = 1280.0", "mass_kg = inf", ("body.mass_kg", "found inf", "expected a finite number")),
+    "negative mass": Bad(
+        "carrier_kg = 16.0", "carrier_kg = -16.0",
+        ("axles.front.masses.carrier_kg", "found -16.0", "expected a number > 0")),
+    "mass of the wrong type": Bad(
+        "wheel_kg = 18.0", 'wheel_kg = "heavy"', ("axles.rear.masses.wheel_kg", "'heavy'", "expected a number")),
+    "zero-length link": Bad(
+        FRONT_TIE_INNER, "tie_rod_inner = [1855.0, 703.0, 265.0]",
+        ("axles.front.hardpoints.tie_rod_inner", "zero length", "expected >= 1 mm")),
+    "coincident bush axis points": Bad(
+        "lower_arm_rear = [2079.0, 358.0, 152.0]", "lower_arm_rear = [1765.0, 375.0, 143.0]",
+        ("axles.front.hardpoints.lower_arm_rear", "coincide", "expected two distinct points")),
+    "contact point at the wheel centre (radius 0)": Bad(
+        "tyre_contact = [1724.0, 772.0, -67.4]", "tyre_contact = [1724.0, 772.0, 256.0]",
+        ("axles.front.hardpoints.tyre_contact", "expected a contact point >= 100 mm below the wheel centre")),
+    "tyre radius 0": Bad(
+        "free_radius_mm = 341.0", "free_radius_mm = 0.0",
+        ("axles.front.tyre.free_radius_mm", "found 0.0", "expected a number >= 100")),
+    "TOML syntax error": Bad(
+        "[axles.front.spring]", "[axles.front.spring", ("TOML syntax error", "line")),
+    "wrong suspension type": Bad(
+        'suspension = "five_link"', 'suspension = "double_wishbone"',
+        ("axles.rear.suspension", "'double_wishbone'", "expected one of 'mcpherson', 'five_link'")),
+    "non-increasing target travel": Bad(
+        "travel_mm = [-80.0, -40.0, 0.0, 40.0, 80.0]", "travel_mm = [-80.0, -40.0, 0.0, 0.0, 80.0]",
+        ("axles.front.targets.travel_mm", "expected strictly increasing strokes")),
+    "target of the wrong length": Bad(
+        "toe_deg = [-0.15, -0.03, 0.0, -0.09, -0.35]", "toe_deg = [-0.15, -0.03, 0.0, -0.09]",
+        ("axles.front.targets.toe_deg", "expected a list of 5 numbers")),
+    "a linkage that cannot assemble": Bad(
+        FRONT_TIE_INNER, "tie_rod_inner = [1855.0, 703.0, 260.0]",
+        ("axles.front.hardpoints", "no assembly at", "constraint residual", "expected")),
+    "left-side hardpoint (y < 0)": Bad(
+        "strut_top = [1756.0, 582.0, 787.0]", "strut_top = [1756.0, -582.0, 787.0]",
+        ("axles.front.hardpoints.strut_top", "expected the right corner (y > 0 mm)")),
+    "unknown dp set": Bad(
+        'dp_set = "paper"', 'dp_set = "most"', ("axles.front.dp_set", "expected one of 'paper', 'all'")),
+}
+
+
+def _edit(text: str, bad: Bad) -> str:
+    assert text.count(bad.old) >= 1, f"the exported file no longer holds {bad.old!r}"
+    return text.replace(bad.old, bad.new, 1)
+
+
+def test_there_are_at_least_ten_kinds():
+    assert len(BAD_FILES) >= 10
+
+
+@pytest.mark.parametrize("kind", list(BAD_FILES))
+def test_malformed_file_rejected_by_the_cli(kind, exported_text, tmp_path, cli):
+    bad = BAD_FILES[kind]
+    path = tmp_path / "bad_vehicle.toml"
+    path.write_text(_edit(exported_text, bad))
+    commands = (("vehicle", "check", path), ("kinematics", "--vehicle", path, "-o", tmp_path / "out.csv"))
+    with ThreadPoolExecutor(2) as pool:
+        results = list(pool.map(lambda c: cli(*c, cwd=tmp_path), commands))
+    for cmd, r in zip(commands, results):
+        assert r.returncode == 2, (kind, cmd, r.stderr)
+        assert r.stdout == "", (kind, cmd)
+        assert "Traceback" not in r.stderr
+        lines = r.stderr.splitlines()
+        assert len(lines) == 1, (kind, cmd, r.stderr)
+        msg = lines[0]
+        assert msg.startswith(f"ridesim: error: {path}: "), msg
+        for fragment in bad.expect:
+            assert fragment in msg, (kind, fragment, msg)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad_vehicle.toml"]  # no output, no temp file
+
+
+@pytest.mark.parametrize("kind", list(BAD_FILES))
+def test_malformed_file_is_a_vehicle_error_in_process(kind, exported_text):
+    with pytest.raises(VehicleError, match=re.escape("bad.toml: ")):
+        vehicle.parse(_edit(exported_text, BAD_FILES[kind]), "bad.toml")
+
+
+def test_unreadable_file(tmp_path, cli):
+    r = cli("vehicle", "check", tmp_path / "nowhere.toml")
+    assert r.returncode == 2 and len(r.stderr.splitlines()) == 1
+    assert "nowhere.toml" in r.stderr and "cannot read" in r.stderr and "Traceback" not in r.stderr
+
+
+@pytest.mark.parametrize("content,expect", [
+    (b'name = "\xff\xfe"\n', ("not UTF-8", "expected a TOML vehicle file")),
+    (b"", ("name: missing", "expected the vehicle's name")),
+    (b'name = "x"\nbody = 3\naxles = {}\nsensors = {}\n', ("body: found 3", "expected a table")),
+])
+def test_unusable_file_contents(content, expect, tmp_path, cli):
+    path = tmp_path / "odd.toml"
+    path.write_bytes(content)
+    r = cli("kinematics", "--vehicle", path, "-o", tmp_path / "out.csv")
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert len(r.stderr.splitlines()) == 1, r.stderr
+    assert r.stderr.startswith(f"ridesim: error: {path}: ")
+    for fragment in expect:
+        assert fragment in r.stderr, r.stderr
+    assert not (tmp_path / "out.csv").exists()
+
+
+def test_builtin_export_checks_ok(exported_text, tmp_path, cli):
+    path = tmp_path / "good.toml"
+    path.write_text(exported_text)
+    r = cli("vehicle", "check", path)
+    assert r.returncode == 0, r.stderr
+    assert "OK" in r.stdout
+
+
+# ---------------------------------------------------------------------------------------
+# 7. TOML round trips
+# ---------------------------------------------------------------------------------------
+def test_export_of_the_builtin_parses_back_equal(builtin, exported_text):
+    assert vehicle.parse(exported_text, "x.toml") == builtin
+    # the plain writer (no comments) round-trips too
+    assert vehicle.parse(builtin.to_toml(), "y.toml") == builtin
+
+
+def test_modified_vehicle_to_toml_round_trip(builtin):
+    front = builtin.axle("front").with_hardpoints({"strut_top": (1761.5, 579.25, 791.0),
+                                                   "lower_ball_joint": (1714.0, 740.0, 133.5)})
+    rear = builtin.axle("rear").with_hardpoints({"upper_trailing_inner": (4352.0, 560.0, 623.0)})
+    modified = builtin.with_axle(front).with_axle(rear)
+    assert modified != builtin
+    text = modified.to_toml()
+    assert vehicle.export_text(modified) == text  # a modified vehicle has no source text
+    back = vehicle.parse(text, "modified.toml")
+    assert back == modified
+    assert back.axle("front").hardpoints["strut_top"] == (1761.5, 579.25, 791.0)
+    travel = np.linspace(-80.0, 80.0, 9)
+    for pos in ("front", "rear"):
+        a = modified.axle(pos).corner().curves(travel, extras=False)
+        b = back.axle(pos).corner().curves(travel, extras=False)
+        c = builtin.axle(pos).corner().curves(travel, extras=False)
+        for name in a:
+            assert np.array_equal(a[name], b[name], equal_nan=True), (pos, name)
+        assert np.max(np.abs(a["toe"] - c["toe"])) > 1e-3  # the change is real
+
+
+def test_builtin_file_marks_the_assumptions(exported_text):
+    """The paper's values are kept; what the paper lacks is marked as ours."""
+    assert exported_text.count("ASSUMPTION") >= 5
+    assert "reconstructed" in exported_text
