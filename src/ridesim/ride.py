@@ -100,12 +100,18 @@ class RunResult:
 _EQUILIBRIA: dict[str, statics.Equilibrium] = {}
 
 
-def equilibrium(vehicle: Vehicle) -> statics.Equilibrium:
-    """Flat-road static equilibrium of a vehicle, computed once per process."""
+def equilibrium(vehicle: Vehicle, reference: Vehicle | None = None) -> statics.Equilibrium:
+    """Flat-road static equilibrium of a vehicle, computed once per process.
+
+    ``reference``: a nearby design (e.g. the unperturbed car of a DP study) whose own
+    equilibrium warm-starts this one; deterministic, since the reference's is.
+    """
     key = hashlib.sha256(vehicle.to_toml().encode()).hexdigest()
     if key not in _EQUILIBRIA:
-        spec, _ = builder.build(vehicle, statics.first_estimate(vehicle))
-        _EQUILIBRIA[key] = statics.solve(vehicle, spec.compile())
+        warm = equilibrium(reference) if reference is not None else None
+        preloads = warm.preloads if warm is not None else statics.first_estimate(vehicle)
+        spec, _ = builder.build(vehicle, preloads)
+        _EQUILIBRIA[key] = statics.solve(vehicle, spec.compile(), warm)
     return _EQUILIBRIA[key]
 
 
@@ -122,8 +128,8 @@ class PreparedRun:
     initial_sensors: np.ndarray
 
 
-def prepare(vehicle: Vehicle, spec: RunSpec = RunSpec()) -> PreparedRun:
-    eq = equilibrium(vehicle)
+def prepare(vehicle: Vehicle, spec: RunSpec = RunSpec(), reference: Vehicle | None = None) -> PreparedRun:
+    eq = equilibrium(vehicle, reference)
     nstep = int(round(spec.duration_s / spec.timestep_s))
     t_ctrl = np.arange(nstep) * spec.timestep_s
     ri = road_input(vehicle, spec.road, spec.speed_mps, t_ctrl, spec.tyre)
@@ -161,19 +167,24 @@ def _sensor(model, sensordata: np.ndarray, name: str) -> np.ndarray:
     return sensordata[:, s.adr[0]: s.adr[0] + s.dim[0]]
 
 
-def _acceleration(model, sd: np.ndarray, name: str, v0: np.ndarray, dt: float) -> np.ndarray:
+def _rotations(quat: np.ndarray) -> np.ndarray:
+    """Unit quaternions (N, 4) (w, x, y, z) -> rotation matrices (N, 3, 3)."""
+    w, x, y, z = quat.T
+    return np.stack([
+        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], axis=-1),
+        np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], axis=-1),
+        np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], axis=-1),
+    ], axis=1)
+
+
+def _acceleration(model, sd: np.ndarray, name: str, v0: np.ndarray, dt: float, rot: np.ndarray) -> np.ndarray:
     """Chassis-axes acceleration (gravity excluded) from a world-velocity sensor: R^T dv/dt.
 
     dv/dt over each step is the integrator's own acceleration; v0 is the velocity at t = 0.
     """
     vel = _sensor(model, sd, name)
     acc = np.diff(np.vstack([v0, vel]), axis=0) / dt
-    quat = _sensor(model, sd, "chassis_quat")
-    rot = np.zeros(9)
-    for i, q in enumerate(quat):
-        mujoco.mju_quat2Mat(rot, q)
-        acc[i] = rot.reshape(3, 3).T @ acc[i]
-    return acc
+    return np.einsum("nji,nj->ni", rot, acc)
 
 
 def link_violation(prep: PreparedRun, sd: np.ndarray) -> np.ndarray:
@@ -210,8 +221,10 @@ def postprocess(prep: PreparedRun, sd: np.ndarray, vehicle: Vehicle) -> RunResul
     v0 = {n: prep.initial_sensors[model.sensor(n).adr[0]: model.sensor(n).adr[0] + 3] for n in
           [f"vel_{p}" for p in POSITIONS] + [f"vel_wheel_{c}" for c, _, _ in builder.CORNERS]}
     dt = spec.timestep_s
-    acc = {p: _acceleration(model, sd, f"vel_{p}", v0[f"vel_{p}"], dt) for p in POSITIONS}
-    wheel = {c: _acceleration(model, sd, f"vel_wheel_{c}", v0[f"vel_wheel_{c}"], dt) for c, _, _ in builder.CORNERS}
+    rot = _rotations(_sensor(model, sd, "chassis_quat"))
+    acc = {p: _acceleration(model, sd, f"vel_{p}", v0[f"vel_{p}"], dt, rot) for p in POSITIONS}
+    wheel = {c: _acceleration(model, sd, f"vel_wheel_{c}", v0[f"vel_wheel_{c}"], dt, rot)
+             for c, _, _ in builder.CORNERS}
     loads, strokes = {}, {}
     for c, axle_name, sign in builder.CORNERS:
         loads[c] = _sensor(model, sd, f"tyre_load_{c}")[:, 0].copy()
@@ -220,7 +233,7 @@ def postprocess(prep: PreparedRun, sd: np.ndarray, vehicle: Vehicle) -> RunResul
     return RunResult(spec, t, acc, (spec.settle_s, float(t[-1])), wheel, loads, strokes, float(viol.max()))
 
 
-def simulate(vehicle: Vehicle, spec: RunSpec = RunSpec()) -> RunResult:
-    """Build, run and post-process one ride run."""
-    prep = prepare(vehicle, spec)
+def simulate(vehicle: Vehicle, spec: RunSpec = RunSpec(), reference: Vehicle | None = None) -> RunResult:
+    """Build, run and post-process one ride run (``reference``: see ``equilibrium``)."""
+    prep = prepare(vehicle, spec, reference)
     return postprocess(prep, execute(prep), vehicle)

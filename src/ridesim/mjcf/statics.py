@@ -117,20 +117,33 @@ def settle(model: mujoco.MjModel, data: mujoco.MjData, seconds: float = SETTLE_S
     mujoco.mj_forward(model, data)
 
 
-def equilibrate(vehicle: Vehicle, model: mujoco.MjModel, preloads: builder.Preloads):
-    """Adjust the compiled model's spring references in place; return (data, strokes, preloads)."""
+def equilibrate(vehicle: Vehicle, model: mujoco.MjModel, preloads: builder.Preloads,
+                start_qpos: np.ndarray | None = None, settle_s: float = SETTLE_S,
+                fixed_rounds: int | None = None):
+    """Adjust the compiled model's spring references in place; return (data, strokes, preloads).
+
+    ``start_qpos``: where each settling round starts (default: the design position).
+    ``fixed_rounds``: always run exactly this many rounds (then the result is a smooth
+    function of the design, which finite-difference studies need); else stop at tolerance.
+    """
     data = mujoco.MjData(model)
     slots = {c: _spring_slot(model, c, vehicle.axle(a).template.name) for c, a, _ in builder.CORNERS}
     auto = {c: vehicle.axle(a).spring.preload_n is None for c, a, _ in builder.CORNERS}
-    for _ in range(MAX_ROUNDS):
+    rounds = fixed_rounds or MAX_ROUNDS
+    for r in range(rounds):
         mujoco.mj_resetData(model, data)
+        if start_qpos is not None:
+            data.qpos[:] = start_qpos
         mujoco.mj_forward(model, data)
-        settle(model, data)
+        settle(model, data, settle_s)
         if not np.all(np.isfinite(data.qpos)):
             raise StaticsError("the car does not settle on a flat road (the simulation diverged)")
         s = strokes_mm(model, data, vehicle)
-        if all(abs(v) < STROKE_TOL_MM or not auto[c] for c, v in s.items()):
-            return data, s, preloads
+        converged = all(abs(v) < STROKE_TOL_MM or not auto[c] for c, v in s.items())
+        if r == rounds - 1 or (converged and fixed_rounds is None):
+            if converged:
+                return data, s, preloads
+            break
         for c, axle_name, _ in builder.CORNERS:
             if not auto[c]:
                 continue
@@ -144,7 +157,8 @@ def equilibrate(vehicle: Vehicle, model: mujoco.MjModel, preloads: builder.Prelo
                 model.qpos_spring[i] = -preloads.spring_n[c] / k
             else:
                 model.tendon_lengthspring[i] += df / k
-    raise StaticsError(f"spring preloads did not converge to zero stroke: strokes {s} mm")
+    raise StaticsError(f"spring preloads did not converge to zero stroke: strokes "
+                       f"{ {c: round(float(v), 2) for c, v in s.items()} } mm")
 
 
 @dataclass
@@ -155,9 +169,18 @@ class Equilibrium:
     tyre_loads_n: dict[str, float]
 
 
-def solve(vehicle: Vehicle, model: mujoco.MjModel) -> Equilibrium:
-    """Settle the model (already built with ``first_estimate`` preloads) at zero stroke."""
-    preloads = first_estimate(vehicle)
-    data, strokes, preloads = equilibrate(vehicle, model, preloads)
+WARM_SETTLE_S = 0.6
+WARM_ROUNDS = 2
+
+
+def solve(vehicle: Vehicle, model: mujoco.MjModel, warm: Equilibrium | None = None) -> Equilibrium:
+    """Settle the model at zero stroke. Built with ``first_estimate`` preloads, or with
+    ``warm.preloads`` when ``warm`` (the equilibrium of a nearby design) is given: then each
+    round starts from its settled state and settles for a shorter time."""
+    if warm is None:
+        data, strokes, preloads = equilibrate(vehicle, model, first_estimate(vehicle))
+    else:
+        preloads = builder.Preloads(dict(warm.preloads.spring_n))
+        data, strokes, preloads = equilibrate(vehicle, model, preloads, warm.qpos, WARM_SETTLE_S, WARM_ROUNDS)
     loads = {c: float(data.actuator_force[model.actuator(f"tyre_{c}").id]) for c, _, _ in builder.CORNERS}
     return Equilibrium(preloads, strokes, data.qpos.copy(), loads)
