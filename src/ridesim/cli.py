@@ -4,7 +4,6 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from pathlib import Path
 
 import numpy as np
 
@@ -42,11 +41,13 @@ def _nullable(x: float):
 
 # --- commands --------------------------------------------------------------------------
 def cmd_kinematics(args) -> int:
-    from ridesim import kinematics_report
+    from ridesim import files, kinematics_report
 
     v = _vehicle(args)
     travel = _travel(args.travel)
     axles = ("front", "rear") if args.axle == "both" else (args.axle,)
+    if args.plot:
+        files.check_figure_path(args.plot)  # before anything is written
     results = {a: v.axle(a).corner().curves(travel) for a in axles}
     if args.output:
         kinematics_report.write_csv(args.output, results)
@@ -85,17 +86,21 @@ def cmd_hardpoints(args) -> int:
 
 def cmd_index(args) -> int:
     from ridesim.performance import performance_index
+    from ridesim.sdf import SDF_NAMES
 
     v = _vehicle(args)
     axles = ("front", "rear") if args.axle == "both" else (args.axle,)
-    out = [{"axle": a, "index": performance_index(v.axle(a))} for a in axles]
+    out = []
+    for a in axles:
+        index = performance_index(v.axle(a))
+        out.append({"axle": a, "index": {fr: index.get(fr) for fr in SDF_NAMES}})  # null: no steering axis
     if args.json:
         _emit_json(out[0] if len(out) == 1 else {"axles": out})
         return 0
     for o in out:
         print(f"{o['axle']} axle, performance index (Eq. 5, 0 = on target):")
         for fr, val in o["index"].items():
-            print(f"  {fr:18} {val:10.4f}")
+            print(f"  {fr:18} {val:10.4f}" if val is not None else f"  {fr:18} {'-':>10} (no steering axis)")
     return 0
 
 

@@ -35,10 +35,24 @@ def write_text(path: str | Path, text: str) -> None:
         tmp.write_text(text)
 
 
+def check_figure_path(path: str | Path) -> None:
+    """Refuse (UserError) a figure file name whose suffix matplotlib cannot write."""
+    from matplotlib.backend_bases import FigureCanvasBase
+
+    from ridesim.errors import UserError
+
+    kinds = FigureCanvasBase.get_supported_filetypes()
+    suffix = Path(path).suffix.lstrip(".").lower()
+    if suffix not in kinds:
+        raise UserError(f"{path}: cannot write a figure of type {suffix!r}; expected a file name ending in "
+                        + ", ".join(f".{k}" for k in sorted(kinds)))
+
+
 def save_figure(fig, path: str | Path, **kwargs) -> None:
     """Save a matplotlib figure atomically (format from the suffix) and close it."""
     import matplotlib.pyplot as plt
 
+    check_figure_path(path)
     try:
         with atomic_path(path) as tmp:
             fig.savefig(tmp, **kwargs)

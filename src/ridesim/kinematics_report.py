@@ -3,12 +3,10 @@ from __future__ import annotations
 
 import csv
 import io
-from pathlib import Path
 
 import numpy as np
 
 from ridesim import files
-from ridesim.errors import UserError
 from ridesim.sdf import EXTRA_NAMES, EXTRA_UNITS, SDF_NAMES, SDF_UNITS
 
 COLUMNS = SDF_NAMES + EXTRA_NAMES
@@ -68,13 +66,8 @@ def plot(path, vehicle, results: dict[str, dict[str, np.ndarray]]) -> None:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from matplotlib.backend_bases import FigureCanvasBase
 
-    kinds = FigureCanvasBase.get_supported_filetypes()
-    suffix = Path(path).suffix.lstrip(".").lower()
-    if suffix not in kinds:
-        raise UserError(f"{path}: cannot write a figure of type {suffix!r}; expected a file name ending in "
-                        + ", ".join(f".{k}" for k in sorted(kinds)))
+    files.check_figure_path(path)
 
     names = [n for n in COLUMNS if any(np.isfinite(r[n]).any() for r in results.values())]
     ncol = 4

@@ -4,7 +4,6 @@ from __future__ import annotations
 import csv
 import io
 
-import numpy as np
 
 from ridesim import files, metrics
 from ridesim.ride import POSITIONS, RunResult

@@ -60,7 +60,6 @@ class Corner:
 
     def factors(self, poses: Poses, extras: bool = True) -> dict[str, np.ndarray]:
         lk = self.linkage
-        hp = lk.hardpoints
         a = np.einsum("nij,j->ni", poses.R, self.spin_axis0)
         out: dict[str, np.ndarray] = {
             "travel": poses.travel.copy(),
