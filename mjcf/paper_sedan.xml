@@ -12,8 +12,9 @@
   </visual>
 
   <asset>
-    <texture type="2d" colorspace="auto" name="grid" builtin="checker" rgb1="0.32 0.32 0.34" rgb2="0.28 0.28 0.3" width="512" height="512"/>
-    <material name="asphalt" texture="grid" texrepeat="40 40"/>
+    <texture type="2d" colorspace="auto" name="grid" builtin="checker" rgb1="0.36 0.36 0.38" rgb2="0.27 0.27 0.29" width="512" height="512"/>
+    <texture type="skybox" colorspace="auto" name="sky" builtin="gradient" rgb1="0.45 0.62 0.85" rgb2="0.92 0.95 1" width="512" height="3072"/>
+    <material name="asphalt" texture="grid" texrepeat="0.5 0.5" texuniform="true"/>
     <mesh name="body_shell" content_type="model/stl" file="body_shell.stl"/>
     <mesh name="tyre_front" content_type="model/stl" file="tyre_341x205.stl"/>
     <mesh name="tyre_rear" content_type="model/stl" file="tyre_312x205.stl"/>
@@ -26,9 +27,9 @@
     <body name="chassis" pos="0 0 0.0559054" quat="0.999994 0 -0.00333328 0">
       <inertial pos="2.99817 0.0207754 0.562079" quat="0.0210222 0.726727 0.0116952 0.686505" mass="748" diaginertia="1168.45 1071.42 354.661"/>
       <joint name="chassis_free" type="free"/>
-      <geom name="body_shell" pos="-2.57572e-14 0 -3.77476e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.75 0.12 0.1 0.35" mesh="body_shell"/>
+      <geom name="body_shell" pos="-2.57572e-14 0 -3.77476e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.75 0.12 0.1 0.2" mesh="body_shell"/>
       <site name="chassis_cg" size="0.02" pos="2.856 0 0.48"/>
-      <camera name="side" quat="0.707107 0.707107 0 0" pos="2.856 -6.5 0.78" mode="trackcom"/>
+      <camera name="side" quat="0.760783 0.649007 0 0" pos="2.856 -4.7 1.08" mode="trackcom"/>
       <camera name="three_quarter" quat="0.752473 0.536039 -0.222035 -0.311684" pos="-1.644 -4.5 2.68" mode="trackcom"/>
       <body name="lump_front_left_mount" pos="1.87875 -0.41125 0.3365">
         <inertial pos="0 0 0" mass="45" diaginertia="0.001 0.001 0.001"/>
@@ -41,7 +42,7 @@
           <geom size="0.012 0.125" pos="-0.0075338 -0.0107626 -0.124308" quat="0.998614 -0.04311 0.030177 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.8 0.8 0.85 1"/>
           <body name="carrier_fl" pos="-0.032 -0.19 -0.531">
             <inertial pos="0 0 0" mass="14.4" diaginertia="0.12 0.12 0.06"/>
-            <joint name="strut_fl" type="slide" stiffness="28000" springref="-0.135561" damping="2800" pos="0.004 0.15 0.069" axis="0.0602704 0.0861006 0.994462"/>
+            <joint name="strut_fl" type="slide" stiffness="28000" springref="-0.135501" damping="2800" pos="0.004 0.15 0.069" axis="0.0602704 0.0861006 0.994462"/>
             <geom size="0.025 0.15" pos="0.0130406 0.162915 0.218169" quat="0.0526225 0.818097 -0.572668 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.3 0.3 0.35 1"/>
             <site name="lower_ball_joint_fl" size="0.008" pos="-0.008 0.034 -0.121"/>
             <site name="tie_rod_outer_fl" size="0.008" pos="0.131 0.069 0.009"/>
@@ -50,6 +51,9 @@
               <inertial pos="0 0 0" mass="19" diaginertia="0.55 0.85 0.55"/>
               <joint name="wheel_spin_fl" axis="0 -1 0"/>
               <geom name="tyre_shape_fl" quat="0 1 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.08 0.08 1" mesh="tyre_front"/>
+              <geom name="rim_fl" size="0.146 0.0615" quat="0.707107 0.707107 0 0" type="cylinder" contype="0" conaffinity="0" group="1" rgba="0.72 0.74 0.78 1"/>
+              <geom name="spoke_fl_0" size="0.1387 0.0656 0.018" quat="0 1 0 0" type="box" contype="0" conaffinity="0" group="1" rgba="0.25 0.26 0.3 1"/>
+              <geom name="spoke_fl_1" size="0.018 0.0656 0.1387" quat="0 1 0 0" type="box" contype="0" conaffinity="0" group="1" rgba="0.25 0.26 0.3 1"/>
               <site name="wheel_centre_fl" size="0.01"/>
             </body>
           </body>
@@ -57,8 +61,8 @@
         <body name="lower_arm_fl" pos="-0.182375 0.0325347 -0.195467">
           <inertial pos="0.00981232 -0.179642 -0.00301653" mass="3.5" diaginertia="0.02 0.02 0.03"/>
           <joint name="lower_arm_fl" axis="0.998129 0.0540388 0.0286088"/>
-          <geom size="0.012 0.18319" pos="0.0441246 -0.177785 -0.00203305" quat="0.714785 -0.693059 0.0935534 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.2 0.2 0.25 1"/>
-          <geom size="0.012 0.262896" pos="0.201125 -0.169285 0.00246695" quat="0.718447 -0.502973 0.480471 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.2 0.2 0.25 1"/>
+          <geom size="0.012 0.18319" pos="0.0441246 -0.177785 -0.00203305" quat="0.714785 -0.693059 0.0935534 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.2 0.45 0.85 1"/>
+          <geom size="0.012 0.262896" pos="0.201125 -0.169285 0.00246695" quat="0.718447 -0.502973 0.480471 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.2 0.45 0.85 1"/>
           <site name="lower_ball_joint_arm_fl" size="0.008" pos="0.0196246 -0.359285 -0.00603305"/>
         </body>
       </body>
@@ -89,6 +93,9 @@
             <inertial pos="0 0 0" mass="18" diaginertia="0.5 0.8 0.5"/>
             <joint name="wheel_spin_rl" axis="0 -1 0"/>
             <geom name="tyre_shape_rl" quat="0 1 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.08 0.08 1" mesh="tyre_rear"/>
+            <geom name="rim_rl" size="0.117 0.0615" quat="0.707107 0.707107 0 0" type="cylinder" contype="0" conaffinity="0" group="1" rgba="0.72 0.74 0.78 1"/>
+            <geom name="spoke_rl_0" size="0.11115 0.0656 0.018" quat="0 1 0 0" type="box" contype="0" conaffinity="0" group="1" rgba="0.25 0.26 0.3 1"/>
+            <geom name="spoke_rl_1" size="0.018 0.0656 0.11115" quat="0 1 0 0" type="box" contype="0" conaffinity="0" group="1" rgba="0.25 0.26 0.3 1"/>
             <site name="wheel_centre_rl" size="0.01"/>
           </body>
         </body>
@@ -114,7 +121,7 @@
           <geom size="0.012 0.125" pos="-0.0075338 0.0107626 -0.124308" quat="0.998614 0.04311 0.030177 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.8 0.8 0.85 1"/>
           <body name="carrier_fr" pos="-0.032 0.19 -0.531">
             <inertial pos="0 0 0" mass="14.4" diaginertia="0.12 0.12 0.06"/>
-            <joint name="strut_fr" type="slide" stiffness="28000" springref="-0.135582" damping="2800" pos="0.004 -0.15 0.069" axis="0.0602704 -0.0861006 0.994462"/>
+            <joint name="strut_fr" type="slide" stiffness="28000" springref="-0.135523" damping="2800" pos="0.004 -0.15 0.069" axis="0.0602704 -0.0861006 0.994462"/>
             <geom size="0.025 0.15" pos="0.0130406 -0.162915 0.218169" quat="0.0526225 -0.818097 -0.572668 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.3 0.3 0.35 1"/>
             <site name="lower_ball_joint_fr" size="0.008" pos="-0.008 -0.034 -0.121"/>
             <site name="tie_rod_outer_fr" size="0.008" pos="0.131 -0.069 0.009"/>
@@ -123,6 +130,9 @@
               <inertial pos="0 0 0" mass="19" diaginertia="0.55 0.85 0.55"/>
               <joint name="wheel_spin_fr" axis="0 1 0"/>
               <geom name="tyre_shape_fr" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.08 0.08 1" mesh="tyre_front"/>
+              <geom name="rim_fr" size="0.146 0.0615" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" group="1" rgba="0.72 0.74 0.78 1"/>
+              <geom name="spoke_fr_0" size="0.1387 0.0656 0.018" type="box" contype="0" conaffinity="0" group="1" rgba="0.25 0.26 0.3 1"/>
+              <geom name="spoke_fr_1" size="0.018 0.0656 0.1387" type="box" contype="0" conaffinity="0" group="1" rgba="0.25 0.26 0.3 1"/>
               <site name="wheel_centre_fr" size="0.01"/>
             </body>
           </body>
@@ -130,8 +140,8 @@
         <body name="lower_arm_fr" pos="-0.182375 -0.0325347 -0.195467">
           <inertial pos="0.00981232 0.179642 -0.00301653" mass="3.5" diaginertia="0.02 0.02 0.03"/>
           <joint name="lower_arm_fr" axis="0.998129 -0.0540388 0.0286088"/>
-          <geom size="0.012 0.18319" pos="0.0441246 0.177785 -0.00203305" quat="0.714785 0.693059 0.0935534 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.2 0.2 0.25 1"/>
-          <geom size="0.012 0.262896" pos="0.201125 0.169285 0.00246695" quat="0.718447 0.502973 0.480471 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.2 0.2 0.25 1"/>
+          <geom size="0.012 0.18319" pos="0.0441246 0.177785 -0.00203305" quat="0.714785 0.693059 0.0935534 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.2 0.45 0.85 1"/>
+          <geom size="0.012 0.262896" pos="0.201125 0.169285 0.00246695" quat="0.718447 0.502973 0.480471 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.2 0.45 0.85 1"/>
           <site name="lower_ball_joint_arm_fr" size="0.008" pos="0.0196246 0.359285 -0.00603305"/>
         </body>
       </body>
@@ -162,6 +172,9 @@
             <inertial pos="0 0 0" mass="18" diaginertia="0.5 0.8 0.5"/>
             <joint name="wheel_spin_rr" axis="0 1 0"/>
             <geom name="tyre_shape_rr" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.08 0.08 1" mesh="tyre_rear"/>
+            <geom name="rim_rr" size="0.117 0.0615" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" group="1" rgba="0.72 0.74 0.78 1"/>
+            <geom name="spoke_rr_0" size="0.11115 0.0656 0.018" type="box" contype="0" conaffinity="0" group="1" rgba="0.25 0.26 0.3 1"/>
+            <geom name="spoke_rr_1" size="0.018 0.0656 0.11115" type="box" contype="0" conaffinity="0" group="1" rgba="0.25 0.26 0.3 1"/>
             <site name="wheel_centre_rr" size="0.01"/>
           </body>
         </body>
@@ -475,59 +488,59 @@
       <joint joint="flex_floor" coef="3.4191e-13"/>
       <joint joint="flex_steering" coef="-3.89984e-13"/>
     </fixed>
-    <spatial name="tie_rod_fl" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.412946">
+    <spatial name="tie_rod_fl" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.412922">
       <site site="tie_rod_inner_fl"/>
       <site site="tie_rod_outer_fl"/>
     </spatial>
-    <spatial name="tie_rod_fr" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.412955">
+    <spatial name="tie_rod_fr" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.412931">
       <site site="tie_rod_inner_fr"/>
       <site site="tie_rod_outer_fr"/>
     </spatial>
-    <spatial name="tie_rod_rl" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.40145">
+    <spatial name="tie_rod_rl" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.40145">
       <site site="tie_rod_inner_rl"/>
       <site site="tie_rod_outer_rl"/>
     </spatial>
-    <spatial name="lower_lateral_rl" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.301602">
+    <spatial name="lower_lateral_rl" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.301602">
       <site site="lower_lateral_inner_rl"/>
       <site site="lower_lateral_outer_rl"/>
     </spatial>
-    <spatial name="lower_trailing_rl" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.569415">
+    <spatial name="lower_trailing_rl" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.569415">
       <site site="lower_trailing_inner_rl"/>
       <site site="lower_trailing_outer_rl"/>
     </spatial>
-    <spatial name="upper_lateral_rl" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.293104">
+    <spatial name="upper_lateral_rl" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.293104">
       <site site="upper_lateral_inner_rl"/>
       <site site="upper_lateral_outer_rl"/>
     </spatial>
-    <spatial name="upper_trailing_rl" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.219677">
+    <spatial name="upper_trailing_rl" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.219677">
       <site site="upper_trailing_inner_rl"/>
       <site site="upper_trailing_outer_rl"/>
     </spatial>
-    <spatial name="spring_rl" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516368">
+    <spatial name="spring_rl" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516332">
       <site site="spring_lower_rl"/>
       <site site="spring_upper_rl"/>
     </spatial>
-    <spatial name="tie_rod_rr" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.40145">
+    <spatial name="tie_rod_rr" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.40145">
       <site site="tie_rod_inner_rr"/>
       <site site="tie_rod_outer_rr"/>
     </spatial>
-    <spatial name="lower_lateral_rr" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.301602">
+    <spatial name="lower_lateral_rr" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.301602">
       <site site="lower_lateral_inner_rr"/>
       <site site="lower_lateral_outer_rr"/>
     </spatial>
-    <spatial name="lower_trailing_rr" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.569415">
+    <spatial name="lower_trailing_rr" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.569415">
       <site site="lower_trailing_inner_rr"/>
       <site site="lower_trailing_outer_rr"/>
     </spatial>
-    <spatial name="upper_lateral_rr" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.293104">
+    <spatial name="upper_lateral_rr" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.293104">
       <site site="upper_lateral_inner_rr"/>
       <site site="upper_lateral_outer_rr"/>
     </spatial>
-    <spatial name="upper_trailing_rr" width="0.008" rgba="0.15 0.15 0.2 1" springlength="0.219677">
+    <spatial name="upper_trailing_rr" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.219677">
       <site site="upper_trailing_inner_rr"/>
       <site site="upper_trailing_outer_rr"/>
     </spatial>
-    <spatial name="spring_rr" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516378">
+    <spatial name="spring_rr" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516342">
       <site site="spring_lower_rr"/>
       <site site="spring_upper_rr"/>
     </spatial>
@@ -563,10 +576,10 @@
   </equality>
 
   <actuator>
-    <general name="tyre_fl" site="contact_fl" refsite="road_origin" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="200000" biasprm="0 -200000 -150"/>
-    <general name="tyre_fr" site="contact_fr" refsite="road_origin" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="200000" biasprm="0 -200000 -150"/>
-    <general name="tyre_rl" site="contact_rl" refsite="road_origin" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="200000" biasprm="0 -200000 -150"/>
-    <general name="tyre_rr" site="contact_rr" refsite="road_origin" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="200000" biasprm="0 -200000 -150"/>
+    <general name="tyre_fl" site="contact_fl" refsite="road_origin" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="200000" biasprm="3520 -200000 -150"/>
+    <general name="tyre_fr" site="contact_fr" refsite="road_origin" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="200000" biasprm="3520 -200000 -150"/>
+    <general name="tyre_rl" site="contact_rl" refsite="road_origin" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="200000" biasprm="3320 -200000 -150"/>
+    <general name="tyre_rr" site="contact_rr" refsite="road_origin" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="200000" biasprm="3320 -200000 -150"/>
     <general name="speed" site="chassis_cg" ctrlrange="-60 60" gear="-1" biastype="affine" gainprm="20000" biasprm="0 0 -20000"/>
   </actuator>
 
@@ -624,6 +637,6 @@
   </sensor>
 
   <keyframe>
-    <key name="settled" qpos="0.00117242 -2.12395e-07 0.0318241 0.99999 -4.29536e-08 -0.00440256 2.72371e-08 0.000207511 1 -1.74041e-06 1.52949e-06 2.19972e-07 2.17101e-05 -0.00213553 -6.1877e-05 0.000272778 -5.72449e-05 5.81698e-06 -0.000258727 1 3.4404e-06 4.71004e-05 3.82935e-05 -0.00204437 0.00039486 0.000491858 0.00026658 1 -2.44217e-06 -2.13695e-06 2.32086e-07 -3.06414e-05 0.00214286 -8.73136e-05 0.000231542 -4.92618e-05 -4.99127e-06 -0.000222608 1 -2.96284e-06 4.05374e-05 -3.29573e-05 0.00205752 0.000424068 0.00045138 0.000176318 -0.000142604 -8.16293e-05 -8.13458e-05 -5.41421e-05 -7.78644e-05 -8.81337e-05"/>
+    <key name="settled" qpos="0.000891657 -2.17688e-07 0.0500774 0.999991 -4.44054e-08 -0.00421543 2.79425e-08 0.000207523 1 -1.06191e-06 9.34352e-07 1.46422e-07 1.32141e-05 -0.00176244 -3.76649e-05 0.000272857 -5.78053e-05 5.87509e-06 -0.000261263 1 3.47379e-06 4.75612e-05 3.86681e-05 -0.00166919 0.000394942 0.000491981 0.000266602 1 -3.12196e-06 -2.73214e-06 3.05193e-07 -3.91419e-05 0.00176977 -0.000111539 0.000231615 -4.98204e-05 -5.04887e-06 -0.000225135 1 -2.99627e-06 4.09967e-05 -3.33307e-05 0.00168232 0.000424156 0.000451496 0.000176352 -0.000142636 -8.16513e-05 -8.13602e-05 -5.41522e-05 -7.78834e-05 -8.81548e-05"/>
   </keyframe>
 </mujoco>

@@ -216,14 +216,19 @@ def _run_spec(args):
 
 
 def cmd_simulate(args) -> int:
-    from ridesim import ride, ride_report
+    from ridesim import files, ride, ride_report
 
     v = _vehicle(args)
     spec = _run_spec(args)
     print(f"simulating {v.name}: {spec.road} at {spec.speed_kph:g} km/h for {spec.duration_s:g} s "
           f"({spec.tyre} tyre, dt {spec.timestep_s * 1e3:g} ms)", file=sys.stderr)
+    for fig in (args.plot, args.envelope_plot):
+        if fig:
+            files.check_figure_path(fig)  # before anything is written
     result = ride.simulate(v, spec)
     result.save(args.output)
+    if args.envelope_plot:
+        ride_report.plot_envelope(args.envelope_plot, v, spec)
     if args.csv:
         ride_report.write_csv(args.csv, result)
     if args.plot:
@@ -239,6 +244,35 @@ def cmd_simulate(args) -> int:
     print(ride_report.table(result))
     print(f"saved run: {args.output} (window {result.window[0]:g}..{result.window[1]:g} s)")
     return 0
+
+
+def cmd_render(args) -> int:
+    from ridesim import render
+
+    v = _vehicle(args)
+    spec = _run_spec(args)
+    rs = render.RenderSpec(width=args.width, height=args.height, fps=args.fps, slowmo=args.slowmo,
+                           camera=args.camera, at_s=args.at)
+    print(f"rendering {v.name}: {spec.road} at {spec.speed_kph:g} km/h for {spec.duration_s:g} s, camera {rs.camera}, "
+          f"{rs.width}x{rs.height} at {rs.fps:g} fps, slow motion x{rs.slowmo:g}", file=sys.stderr)
+    res = render.render_run(v, spec, args.output, rs, log=lambda msg: print(msg, file=sys.stderr))
+    if args.json:
+        _emit_json(res.as_json())
+        return 0
+    print(f"wrote {res.path} ({res.kind}, {res.frames} frames {res.width}x{res.height}, {res.sim_time_s:g} s simulated; "
+          f"OpenGL {res.backend}: {res.gl_renderer}; {res.render_fps:.1f} frames/s)")
+    return 0
+
+
+def _add_run_options(sp, duration: float = 3.0) -> None:
+    """Road, speed, duration, tyre and timestep options of a ride run (read by _run_spec)."""
+    sp.add_argument("--road", default="bar", help="road spec, e.g. bar, bar:height_mm=10,length_mm=10, "
+                    "haversine:height_mm=20,length_mm=300, iso8608:class=C,seed=1, csv:path=road.csv")
+    sp.add_argument("--speed", type=float, default=40.0, metavar="KPH")
+    sp.add_argument("--duration", type=float, default=duration, metavar="S")
+    sp.add_argument("--tyre", choices=("envelope", "point"), default="envelope",
+                    help="tandem-cam enveloping tyre (default) or a point follower")
+    sp.add_argument("--timestep", type=float, default=0.0005, metavar="S")
 
 
 # --- parser ----------------------------------------------------------------------------
@@ -317,7 +351,22 @@ def build_parser() -> argparse.ArgumentParser:
     sm.add_argument("-o", "--output", default="ridesim_run.npz", metavar="FILE.npz", help="saved run")
     sm.add_argument("--csv", metavar="FILE.csv", help="summary table as CSV")
     sm.add_argument("--plot", metavar="FILE.png", help="time histories and RMSI(t)")
+    sm.add_argument("--envelope-plot", metavar="FILE.png",
+                    help="the raw road against the effective profile the front tyre feels")
     sm.add_argument("--json", action="store_true")
+
+    rn = add("render", cmd_render, "headless video of a ride run (EGL or OSMesa; no GPU or screen needed)")
+    _add_run_options(rn)
+    rn.add_argument("-o", "--output", default="ridesim_run.mp4", metavar="FILE.mp4|FILE.gif|FILE.png|DIR",
+                    help="by suffix: .mp4 video, .gif, .png (one still, see --at) or a folder of PNG frames")
+    rn.add_argument("--camera", choices=("side", "three_quarter"), default="side")
+    rn.add_argument("--width", type=int, default=1280, metavar="PX")
+    rn.add_argument("--height", type=int, default=720, metavar="PX")
+    rn.add_argument("--fps", type=float, default=30.0, help="video frame rate (default 30)")
+    rn.add_argument("--slowmo", type=float, default=1.0, metavar="FACTOR",
+                    help="slow motion: 4 plays four times slower than real time (default 1)")
+    rn.add_argument("--at", type=float, default=None, metavar="S", help=".png still: time shown (default: the end)")
+    rn.add_argument("--json", action="store_true", help="print a JSON summary on stdout")
 
     vh = sub.add_parser("vehicle", help="export or check a vehicle file")
     vsub = vh.add_subparsers(dest="action", required=True)

@@ -5,8 +5,12 @@ import csv
 import io
 
 
-from ridesim import files, metrics
-from ridesim.ride import POSITIONS, RunResult
+import numpy as np
+
+from ridesim import files, metrics, roads, tyre
+from ridesim.ride import POSITIONS, RunResult, RunSpec
+from ridesim.road_input import effective_heights
+from ridesim.vehicle import Vehicle
 
 LABELS = {"driver": "driver seat", "floor": "floor (driver's foot)", "steering": "steering wheel",
           "vip": "VIP (rear right seat)", "passenger": "passenger seat"}
@@ -66,3 +70,13 @@ def plot(path, result: RunResult, title: str) -> None:
     fig.suptitle(title)
     fig.tight_layout()
     files.save_figure(fig, path, dpi=100)
+
+
+def plot_envelope(path, vehicle: Vehicle, spec: RunSpec, span_m: float = 1.0) -> None:
+    """Raw road against the front tyre's effective profile, around the first feature."""
+    road = roads.road_from_spec(spec.road)
+    centre = getattr(road, "position", 5.0) + 0.5 * getattr(road, "length", 0.0)
+    d = np.arange(centre - span_m / 2, centre + span_m / 2, 0.0005)
+    eff = effective_heights(vehicle, road, d, "envelope")[("front", "left")]
+    tyre.plot_envelope(d, road.height(d, "left"), eff, path,
+                       title="what the front tyre feels: raw road vs tandem-cam effective height")

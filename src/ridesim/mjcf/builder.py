@@ -35,6 +35,10 @@ EQ_SOLREF = (0.001, 1.0)  # 1 ms time constant: implicitfast's floor of 2 steps 
 EQ_SOLIMP = (0.9999, 0.9999, 0.001, 0.5, 2.0)
 SPEED_GAIN_N_PER_MPS = 20000.0
 SENSOR_POSITIONS = ("driver", "floor", "steering", "vip", "passenger")
+# visual only (render.py): camera eye/target offsets from the body CG in the body frame (m)
+SIDE_CAMERA = ((0.0, -4.7, 0.6), (0.0, 0.0, -0.15))
+THREE_QUARTER_CAMERA = ((-4.5, -4.5, 2.2), (0.0, 0.0, 0.0))
+LINK_RGBA = [0.2, 0.45, 0.85, 1]  # suspension links and arms: stand out against road and shell
 
 
 def mirror(p, sign: float) -> np.ndarray:
@@ -159,8 +163,11 @@ class _Builder:
     def _road(self):
         s = self.spec
         s.add_texture(name="grid", type=mujoco.mjtTexture.mjTEXTURE_2D, builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER,
-                      width=512, height=512, rgb1=[0.32, 0.32, 0.34], rgb2=[0.28, 0.28, 0.30])
-        mat = s.add_material(name="asphalt", texrepeat=[40, 40])
+                      width=512, height=512, rgb1=[0.36, 0.36, 0.38], rgb2=[0.27, 0.27, 0.29])
+        s.add_texture(name="sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX, builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT,
+                      width=512, height=3072, rgb1=[0.45, 0.62, 0.85], rgb2=[0.92, 0.95, 1.0])
+        # 1 m squares (texuniform: repeats per metre), so the road shows the car's speed on video
+        mat = s.add_material(name="asphalt", texrepeat=[0.5, 0.5], texuniform=True)
         mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = "grid"
         s.worldbody.add_light(name="sun", pos=[0, 0, 20], dir=[0.3, 0.2, -1],
                               type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, castshadow=False)
@@ -190,20 +197,17 @@ class _Builder:
         self.assets[name] = data
         self.spec.add_mesh(name="body_shell", file=name)
         ch.add_geom(name="body_shell", type=mujoco.mjtGeom.mjGEOM_MESH, meshname="body_shell",
-                    rgba=[0.75, 0.12, 0.10, 0.35], contype=0, conaffinity=0, group=1)
+                    rgba=[0.75, 0.12, 0.10, 0.2], contype=0, conaffinity=0, group=1)
 
     def _cameras(self, ch):
         cg = si(self.v.body["cg_mm"])
-        ch.add_camera(name="side", pos=cg + np.array([0.0, -6.5, 0.3]), xyaxes=[1, 0, 0, 0, 0, 1],
-                      mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM)
-        eye = cg + np.array([-4.5, -4.5, 2.2])
-        fwd = cg - eye
-        fwd /= np.linalg.norm(fwd)
-        x = np.cross(fwd, [0.0, 0.0, 1.0])
-        x /= np.linalg.norm(x)
-        y = np.cross(x, fwd)
-        ch.add_camera(name="three_quarter", pos=eye, xyaxes=np.concatenate([x, y]),
-                      mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM)
+        for name, (eye, target) in (("side", SIDE_CAMERA), ("three_quarter", THREE_QUARTER_CAMERA)):
+            eye, target = cg + np.array(eye), cg + np.array(target)
+            fwd = (target - eye) / np.linalg.norm(target - eye)
+            x = np.cross(fwd, [0.0, 0.0, 1.0])
+            x /= np.linalg.norm(x)
+            ch.add_camera(name=name, pos=eye, xyaxes=np.concatenate([x, np.cross(x, fwd)]),
+                          mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM)
 
     def _lump(self, ch, lump: flexbody.Lump):
         b = ch.add_body(name=f"lump_{lump.name}", pos=si(lump.pos_mm))
@@ -266,7 +270,7 @@ class _Builder:
         arm.mass, arm.ipos, arm.inertia = m["lower_arm_kg"], 0.5 * (ball - foot), m["lower_arm_inertia_kgm2"]
         for p in (a, b):
             arm.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=np.concatenate([p - foot, ball - foot]),
-                         size=[0.012, 0, 0], rgba=[0.2, 0.2, 0.25, 1], contype=0, conaffinity=0, group=1)
+                         size=[0.012, 0, 0], rgba=LINK_RGBA, contype=0, conaffinity=0, group=1)
         self._site(arm, f"lower_ball_joint_arm_{c}", ball, foot)
         self._site(car, f"lower_ball_joint_{c}", ball, wc)
         eq = self.spec.add_equality(name=f"lower_ball_joint_{c}", type=mujoco.mjtEq.mjEQ_CONNECT,
@@ -306,7 +310,7 @@ class _Builder:
         inner, outer = self._hp(axle, f"{name}_inner", sign), self._hp(axle, f"{name}_outer", sign)
         self._site(mount, f"{name}_inner_{c}", inner, mount_o)
         self._site(car, f"{name}_outer_{c}", outer, wc)
-        t = self.spec.add_tendon(name=f"{name}_{c}", width=0.008, rgba=[0.15, 0.15, 0.2, 1])
+        t = self.spec.add_tendon(name=f"{name}_{c}", width=0.008, rgba=LINK_RGBA)
         t.wrap_site(f"{name}_inner_{c}")
         t.wrap_site(f"{name}_outer_{c}")
         eq = self.spec.add_equality(name=f"{name}_{c}", type=mujoco.mjtEq.mjEQ_TENDON,
@@ -331,23 +335,37 @@ class _Builder:
             self.assets[fname] = data
             self.spec.add_mesh(name=mesh_name, file=fname)
         spin = np.array([0.0, 1.0, 0.0])
+        q_spin = _quat_between(spin, a)
         wheel.add_geom(name=f"tyre_shape_{c}", type=mujoco.mjtGeom.mjGEOM_MESH, meshname=mesh_name,
-                       quat=_quat_between(spin, a), rgba=[0.08, 0.08, 0.08, 1], contype=0, conaffinity=0, group=1)
+                       quat=q_spin, rgba=[0.08, 0.08, 0.08, 1], contype=0, conaffinity=0, group=1)
+        self._rim(wheel, c, axle, a, q_spin)
         wheel.add_site(name=f"wheel_centre_{c}", size=[0.01] * 3)
         down = np.array([0.0, 0.0, -1.0]) + a[2] * a
         down /= np.linalg.norm(down)
         car.add_site(name=f"contact_{c}", pos=si(corner.radius) * down, size=[0.01] * 3, rgba=[0.9, 0.2, 0.2, 1])
         # tyre: radial spring-damper from the contact point to the road under it (world Z);
-        # ctrl = road height + (c/k) road velocity, so force = k (z_road - z) + c (dz_road - dz);
-        # it can push but not pull (lift-off).
+        # ctrl = road height + (c/k) road velocity, so force = k (z_road - z + r_free - r_design)
+        # + c (dz_road - dz), z = the design contact point; it can push but not pull (lift-off).
         k, damp = axle.tyre.stiffness_n_per_mm * 1e3, axle.tyre.damping_ns_per_m
+        free_minus_design = si(axle.tyre.free_radius_mm - corner.radius)
         act = self.spec.add_actuator(name=f"tyre_{c}", trntype=mujoco.mjtTrn.mjTRN_SITE, target=f"contact_{c}",
                                      refsite="road_origin", gear=[0, 0, 1, 0, 0, 0])
         act.gaintype, act.biastype = mujoco.mjtGain.mjGAIN_FIXED, mujoco.mjtBias.mjBIAS_AFFINE
         act.gainprm[0] = k
-        act.biasprm[:3] = [0.0, -k, -damp]
+        act.biasprm[:3] = [k * free_minus_design, -k, -damp]
         act.forcelimited = True
         act.forcerange = [0.0, 1e6]
+
+    def _rim(self, wheel, c: str, axle: Axle, a: np.ndarray, q_spin: np.ndarray):
+        """Visual only (no mass: explicit inertial, no contact): rim disc and a spoke cross, so spin shows."""
+        r_tyre, w = si(axle.tyre.free_radius_mm), si(axle.tyre.width_mm)
+        r = r_tyre - w + 0.01  # fills the tyre torus's hole
+        wheel.add_geom(name=f"rim_{c}", type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[r, 0.3 * w, 0],
+                       quat=_quat_between(np.array([0.0, 0.0, 1.0]), a),
+                       rgba=[0.72, 0.74, 0.78, 1], contype=0, conaffinity=0, group=1)
+        for k, size in enumerate(([0.95 * r, 0.32 * w, 0.018], [0.018, 0.32 * w, 0.95 * r])):
+            wheel.add_geom(name=f"spoke_{c}_{k}", type=mujoco.mjtGeom.mjGEOM_BOX, size=size, quat=q_spin,
+                           rgba=[0.25, 0.26, 0.3, 1], contype=0, conaffinity=0, group=1)
 
     def _lump_pos(self, body) -> np.ndarray:
         name = body.name.removeprefix("lump_")
