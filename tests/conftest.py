@@ -45,3 +45,14 @@ def exported_text(tmp_path_factory) -> str:
 def cli():
     """The CLI runner: ``cli("kinematics", "--json", cwd=tmp_path)``."""
     return run_cli
+
+
+@pytest.fixture(scope="session")
+def default_run(builtin):
+    """The paper's ride test on the built-in car (10 x 10 mm bar, 40 km/h, 3 s, 0.5 ms):
+    ``(prepared run, sensordata, RunResult)``, run once per session."""
+    from ridesim import ride
+
+    prep = ride.prepare(builtin, ride.RunSpec())
+    sd = ride.execute(prep)
+    return prep, sd, ride.postprocess(prep, sd, builtin)

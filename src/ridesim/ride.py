@@ -201,11 +201,29 @@ def link_violation(prep: PreparedRun, sd: np.ndarray) -> np.ndarray:
     return worst
 
 
+def mark_stopped(prep: PreparedRun, state: np.ndarray, sd: np.ndarray) -> np.ndarray:
+    """Sensordata (nstep x nsensordata) with the rows after a MuJoCo divergence set to NaN.
+
+    On a NaN, Inf or huge qpos/qvel/qacc MuJoCo resets the data and ``rollout`` stops,
+    repeating the last state to the end: the record stays finite and looks like a car at
+    rest. The state's time then stops advancing one step per row; from that row on the
+    record is marked non-finite, so that ``postprocess`` reports the divergence.
+    """
+    dt = prep.model.opt.timestep
+    expected = prep.initial_state[0] + dt * np.arange(1, len(state) + 1)
+    stopped = np.abs(state[:, 0] - expected) > 0.5 * dt
+    if not stopped.any():
+        return sd
+    sd = sd.copy()
+    sd[int(np.argmax(stopped)):] = np.nan
+    return sd
+
+
 def execute(prep: PreparedRun, data: mujoco.MjData | None = None) -> np.ndarray:
-    """Roll the run out; returns sensordata (nstep x nsensordata)."""
+    """Roll the run out; returns sensordata (nstep x nsensordata), NaN after a divergence."""
     data = data or mujoco.MjData(prep.model)
-    _, sd = rollout.rollout(prep.model, data, prep.initial_state[None], prep.control, nstep=prep.nstep)
-    return sd[0]
+    state, sd = rollout.rollout(prep.model, data, prep.initial_state[None], prep.control, nstep=prep.nstep)
+    return mark_stopped(prep, state[0], sd[0])
 
 
 def postprocess(prep: PreparedRun, sd: np.ndarray, vehicle: Vehicle) -> RunResult:
@@ -216,7 +234,8 @@ def postprocess(prep: PreparedRun, sd: np.ndarray, vehicle: Vehicle) -> RunResul
     runaway = bad | (viol > MAX_LINK_VIOLATION_M)
     if runaway.any():
         i = int(np.argmax(runaway))
-        cause = "non-finite state (NaN)" if bad[i] else f"linkage closure error {viol[i] * 1e3:.1f} mm"
+        cause = ("non-finite state (NaN, Inf or a huge acceleration)" if bad[i]
+                 else f"linkage closure error {viol[i] * 1e3:.1f} mm")
         raise RunError(f"run diverged at t = {t[i]:.4f} s: {cause}; try a smaller --timestep")
     v0 = {n: prep.initial_sensors[model.sensor(n).adr[0]: model.sensor(n).adr[0] + 3] for n in
           [f"vel_{p}" for p in POSITIONS] + [f"vel_wheel_{c}" for c, _, _ in builder.CORNERS]}

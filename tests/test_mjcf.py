@@ -1,0 +1,426 @@
+"""[B] The generated MJCF and its flexible body, checked against independent truths.
+
+- the repository's mjcf/ loads in stock MuJoCo and is exactly what the generator writes now;
+- the body's free-free modes: Table 14 (typed in here from the paper, not read from the
+  package), shapes by MAC against the intended shapes (M-orthonormalised here from scratch),
+  torsion antisymmetric and bending symmetric; a second, time-domain check (free vibration,
+  FFT peaks);
+- mass, CG and inertia of the body against the vehicle file;
+- quasi-static toe and camber of all four corners in MuJoCo against the [A] Newton-Raphson
+  solver at the same measured stroke;
+- closure of the linkage during the paper's cleat run, measured against the hardpoint
+  link lengths;
+- static equilibrium, and refusal (exit code 2, one line, no XML) of vehicles that cannot
+  stand within the travel.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+import scipy.linalg
+
+from ridesim import modal, vehicle
+from ridesim.mjcf import builder, statics, vehicle_model
+
+REPO = Path(__file__).resolve().parents[1]
+G = 9.81
+
+# Paper Table 14: body free-free modes (Hz), test column and the paper's own model column.
+TABLE14_TEST_HZ = (22.10, 24.04, 27.88, 35.42, 42.30, 47.90, 56.72)
+TABLE14_PAPER_MODEL_HZ = (22.60, 24.13, 27.05, 34.41, 43.38, 51.39, 63.66)
+BENDING_MODES = (2,)  # 1-based; the others are torsion modes
+# left/right lump pairs (mirror images) used to classify shapes as symmetric / antisymmetric
+LUMP_PAIRS = (("front_left_mount", "front_right_mount"), ("rear_left_mount", "rear_right_mount"),
+              ("front_left_end", "front_right_end"), ("rear_left_end", "rear_right_end"),
+              ("driver", "passenger"), ("rear_left_seat", "vip"))
+SIDE = {"fl": -1.0, "fr": 1.0, "rl": -1.0, "rr": 1.0}
+AXLE = {"fl": "front", "fr": "front", "rl": "rear", "rr": "rear"}
+
+
+# --- fixtures ---------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def vm(builtin):
+    """The built-in car as `ridesim generate` builds it (settled)."""
+    return vehicle_model.build_vehicle_model(builtin)
+
+
+@pytest.fixture(scope="module")
+def body(builtin):
+    """The generated body alone (core + lumps + modal couplings): spec, builder state."""
+    coupling = builder.modal_coupling(builtin)
+    return builder.build_body_only(builtin, coupling)
+
+
+def _mac(a: np.ndarray, b: np.ndarray) -> float:
+    return float((a @ b) ** 2 / ((a @ a) * (b @ b)))
+
+
+def _lump_dofs(model, lumps) -> np.ndarray:
+    return np.array([model.jnt_dofadr[model.joint(f"flex_{l.name}").id] for l in lumps])
+
+
+def _intended_shapes(model, body_builder, veh) -> np.ndarray:
+    """The intended shapes, M-orthonormalised in Table 14 order, computed here from scratch.
+
+    Raw shapes (the torsion/bending polynomials of the lump layout) -> Gram matrix in the
+    lumps' effective mass (core condensed out, from MuJoCo's mass matrix) -> Cholesky:
+    Phi = S R^-1 keeps the span of the first k shapes for every k (= Gram-Schmidt in order).
+    """
+    from ridesim.mjcf import flexbody
+
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    m = np.zeros((model.nv, model.nv))
+    mujoco.mj_fullM(model, data, m)
+    dofs = _lump_dofs(model, body_builder.lumps)
+    rigid = np.setdiff1d(np.arange(model.nv), dofs)
+    m_eff = m[np.ix_(dofs, dofs)] - m[np.ix_(dofs, rigid)] @ np.linalg.solve(m[np.ix_(rigid, rigid)],
+                                                                             m[np.ix_(rigid, dofs)])
+    raw = flexbody.intended_shapes(body_builder.lumps, veh.axle("front").hardpoints["wheel_centre"][0],
+                                   veh.axle("rear").hardpoints["wheel_centre"][0])
+    r = np.linalg.cholesky(raw.T @ m_eff @ raw).T
+    return raw @ np.linalg.inv(r)
+
+
+def _antisymmetric_fraction(shape: np.ndarray, lumps) -> float:
+    """Share of the paired lumps' motion that is antisymmetric (left = -right): 1 torsion, 0 bending."""
+    idx = {l.name: i for i, l in enumerate(lumps)}
+    left = np.array([shape[idx[a]] for a, _ in LUMP_PAIRS])
+    right = np.array([shape[idx[b]] for _, b in LUMP_PAIRS])
+    anti, sym = np.sum((left - right) ** 2), np.sum((left + right) ** 2)
+    return float(anti / (anti + sym))
+
+
+# --- 1. the repository's MJCF -----------------------------------------------------------
+def test_committed_mjcf_loads_in_stock_mujoco():
+    model = mujoco.MjModel.from_xml_path(str(REPO / "mjcf" / "paper_sedan.xml"))
+    for name in ("chassis", "wheel_fl", "wheel_fr", "wheel_rl", "wheel_rr"):
+        assert mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, name) >= 0, name
+    for p in builder.SENSOR_POSITIONS:
+        assert mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, f"sensor_{p}") >= 0, p
+    # it steps from its settled keyframe and stays there on a flat road (ctrl 0 = road at 0)
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("settled").id)
+    qpos0 = data.qpos.copy()
+    for _ in range(200):
+        mujoco.mj_step(model, data)
+    assert np.all(np.isfinite(data.qpos))
+    assert np.abs(data.qpos[:3] - qpos0[:3]).max() < 1e-4  # chassis position within 0.1 mm
+
+
+def test_committed_mjcf_is_what_generate_writes_now(vm, tmp_path):
+    """A stale mjcf/ (builder or vehicle changed, not regenerated) fails here."""
+    vehicle_model.write(vm, tmp_path)
+    ours = sorted(p.relative_to(tmp_path).as_posix() for p in tmp_path.rglob("*") if p.is_file())
+    repo = sorted(p.relative_to(REPO / "mjcf").as_posix() for p in (REPO / "mjcf").rglob("*") if p.is_file())
+    assert ours == repo, "mjcf/ holds other files than `ridesim generate` writes: run `ridesim generate`"
+    assert "paper_sedan.xml" in ours and any(f.startswith("assets/") for f in ours)
+    stale = [f for f in ours if (tmp_path / f).read_bytes() != (REPO / "mjcf" / f).read_bytes()]
+    assert not stale, f"mjcf/ is stale ({', '.join(stale)} differ): run `ridesim generate`"
+
+
+# --- 2. body modes against Table 14 -----------------------------------------------------
+def test_body_modes_match_table14_test_column(builtin):
+    modes = modal.body_modes(builtin)
+    assert [m.mode for m in modes] == list(range(1, 8))
+    for m, f_test, f_paper in zip(modes, TABLE14_TEST_HZ, TABLE14_PAPER_MODEL_HZ):
+        assert (m.test_hz, m.paper_model_hz) == (f_test, f_paper)
+        assert abs(m.model_hz / f_test - 1.0) < 0.01, (m.mode, m.model_hz, f_test)
+        assert m.matched_mode == m.mode, f"mode {m.mode} looks like intended mode {m.matched_mode}"
+        assert m.mac > 0.99, (m.mode, m.mac)
+
+
+def test_body_modes_independent_eigensolve(body, builtin):
+    """M from MuJoCo; K assembled here from the compiled fixed tendons (sum k_j c_j c_j^T),
+    not modal.py's finite differences; shapes against the intended shapes built here."""
+    spec, b = body
+    model = spec.compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    m = np.zeros((model.nv, model.nv))
+    mujoco.mj_fullM(model, data, m)
+    k = np.zeros_like(m)
+    for t in range(model.ntendon):
+        c = np.zeros(model.nv)
+        for w in range(model.tendon_adr[t], model.tendon_adr[t] + model.tendon_num[t]):
+            assert model.wrap_type[w] == mujoco.mjtWrap.mjWRAP_JOINT
+            c[model.jnt_dofadr[model.wrap_objid[w]]] += model.wrap_prm[w]
+        k += model.tendon_stiffness[t] * np.outer(c, c)
+    w2, vecs = scipy.linalg.eigh(k, m)
+    hz = np.sqrt(np.clip(w2, 0.0, None)) / (2 * np.pi)
+    assert np.all(hz[:6] < 1e-3), "six rigid-body modes expected first"
+    elastic = np.arange(6, 13)
+    np.testing.assert_allclose(hz[elastic], TABLE14_TEST_HZ, rtol=0.01)
+    phi = _intended_shapes(model, b, builtin)
+    dofs = _lump_dofs(model, b.lumps)
+    for n, i in enumerate(elastic):
+        shape = vecs[dofs, i]
+        macs = [_mac(shape, phi[:, j]) for j in range(7)]
+        assert int(np.argmax(macs)) == n and macs[n] > 0.99, (n + 1, np.round(macs, 4))
+        anti = _antisymmetric_fraction(shape, b.lumps)
+        if n + 1 in BENDING_MODES:
+            assert anti < 0.02, (n + 1, anti)  # bending: left and right move together
+        else:
+            assert anti > 0.98, (n + 1, anti)  # torsion: left and right move opposite
+
+
+def test_body_modes_follow_the_paper_model_column(exported_text):
+    assert exported_text.count('target = "test"') == 1
+    v = vehicle.parse(exported_text.replace('target = "test"', 'target = "paper_model"'), "<paper_model>")
+    modes = modal.body_modes(v)
+    for m, f_paper in zip(modes, TABLE14_PAPER_MODEL_HZ):
+        assert abs(m.model_hz / f_paper - 1.0) < 0.01, (m.mode, m.model_hz, f_paper)
+        assert m.matched_mode == m.mode and m.mac > 0.99, (m.mode, m.matched_mode, m.mac)
+    assert abs(modes[6].model_hz / TABLE14_TEST_HZ[6] - 1.0) > 0.1  # really the other column
+
+
+# --- 3. the modes in the time domain ----------------------------------------------------
+def _spectral_peaks(x: np.ndarray, dt: float, lo_hz: float, hi_hz: float, pad: int = 16):
+    """Local maxima (Hz, power) of the summed Hann-windowed power spectrum of the columns of x,
+    zero-padded, each refined by a parabola through the log power of its three bins."""
+    n = len(x)
+    xw = (x - x.mean(axis=0)) * np.hanning(n)[:, None]
+    power = np.sum(np.abs(np.fft.rfft(xw, pad * n, axis=0)) ** 2, axis=1)
+    f = np.fft.rfftfreq(pad * n, dt)
+    idx = np.flatnonzero((f > lo_hz) & (f < hi_hz))
+    peaks = idx[(power[idx] > power[idx - 1]) & (power[idx] >= power[idx + 1])]
+    out = []
+    for i in peaks:
+        a, b, c = np.log(power[i - 1: i + 2])
+        out.append((f[i] + 0.5 * (a - c) / (a - 2 * b + c) * (f[1] - f[0]), power[i]))
+    return out
+
+
+def test_free_vibration_spectrum_peaks_at_table14(body):
+    """Zero gravity, every lump displaced at random (all modes excited), 4 s of mj_step in the
+    generated body (its own timestep, integrator and 2 % modal damping); the FFT of the lump
+    displacements has exactly 7 peaks between 10 and 90 Hz (the 8th family sits at 110 Hz),
+    at the Table 14 test frequencies."""
+    spec, b = body
+    model = spec.compile()
+    model.opt.gravity[:] = 0.0
+    data = mujoco.MjData(model)
+    qadr = np.array([model.jnt_qposadr[model.joint(f"flex_{l.name}").id] for l in b.lumps])
+    data.qpos[qadr] = 1e-3 * np.random.default_rng(7).standard_normal(len(qadr))
+    n = int(round(4.0 / model.opt.timestep))
+    x = np.empty((n, len(qadr)))
+    for i in range(n):
+        mujoco.mj_step(model, data)
+        x[i] = data.qpos[qadr]
+    peaks = _spectral_peaks(x, model.opt.timestep, 10.0, 90.0)
+    assert len(peaks) == 7, [round(f, 2) for f, _ in peaks]
+    found = np.array(sorted(f for f, _ in peaks))
+    np.testing.assert_allclose(found, TABLE14_TEST_HZ, rtol=0.01)
+
+
+# --- 4. mass properties of the body -----------------------------------------------------
+def test_body_mass_cg_inertia_match_the_vehicle_file(body, builtin):
+    spec, b = body
+    model = spec.compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    ch = model.body("chassis").id
+    assert model.body_rootid[1:].tolist() == [ch] * (model.nbody - 1)  # the whole model is the body
+    rot, origin = data.xmat[ch].reshape(3, 3), data.xpos[ch]
+    mass = float(model.body_subtreemass[ch])
+    com = data.subtree_com[ch]
+    inertia = np.zeros((3, 3))
+    for i in range(1, model.nbody):
+        ri = data.ximat[i].reshape(3, 3)
+        d = data.xipos[i] - com
+        inertia += ri @ np.diag(model.body_inertia[i]) @ ri.T
+        inertia += model.body_mass[i] * (d @ d * np.eye(3) - np.outer(d, d))  # parallel axes
+    inertia = rot.T @ inertia @ rot  # body axes
+    cg = rot.T @ (com - origin) * 1e3  # mm, body frame
+    want_m, want_cg, want_i = builtin.body["mass_kg"], np.array(builtin.body["cg_mm"]), builtin.body["inertia_kgm2"]
+    assert abs(mass / want_m - 1.0) < 0.005
+    assert np.all(np.abs(cg - want_cg) <= 0.005 * np.abs(want_cg) + 0.5), (cg, want_cg)
+    np.testing.assert_allclose(np.diag(inertia), want_i, rtol=0.005)
+    off = inertia[~np.eye(3, dtype=bool)]
+    assert np.abs(off).max() < 0.005 * min(want_i), inertia
+    # the lumps really carry part of the body (flexibility felt at the sensors and mounts)
+    lump_mass = sum(model.body_mass[model.body(f"lump_{l.name}").id] for l in b.lumps)
+    assert 0.2 * want_m < lump_mass < 0.9 * want_m
+
+
+def test_full_model_mass_and_sensor_sites(vm, builtin):
+    m = vm.model
+    data = vm.settled_data()
+    unsprung = sum(statics.unsprung_kg(builtin, AXLE[c]) for c in SIDE)
+    total = builtin.body["mass_kg"] + unsprung
+    assert abs(m.body_subtreemass[m.body("chassis").id] / total - 1.0) < 0.005
+    # the five sensor sites sit on lumped masses, at the vehicle file's positions (body frame)
+    ch = m.body("chassis").id
+    rot, origin = data.xmat[ch].reshape(3, 3), data.xpos[ch]
+    for p in builder.SENSOR_POSITIONS:
+        site = m.site(f"sensor_{p}")
+        assert m.body(site.bodyid[0]).name.startswith("lump_"), p
+        pos_mm = rot.T @ (data.site_xpos[site.id] - origin) * 1e3
+        np.testing.assert_allclose(pos_mm, builtin.sensors[p], atol=2.0)  # settled: flexed < 2 mm
+    # body-side suspension points sit on lumps too
+    for name in ("tie_rod_inner_fr", "tie_rod_inner_rl", "spring_upper_rr", "upper_lateral_inner_rl"):
+        assert m.body(m.site(name).bodyid[0]).name.startswith("lump_"), name
+    for c in SIDE:
+        assert m.body(m.body(f"strut_rod_{c}" if AXLE[c] == "front" else f"carrier_{c}").parentid[0]
+                      ).name.startswith("lump_"), c
+
+
+# --- 5. quasi-static kinematics against the [A] solver ----------------------------------
+def _fixed_body_model(veh):
+    """The full car with the body held fixed: no chassis free joint, flex joints removed
+    (with their modal tendons); springs preloaded, gravity on, the generated solver settings
+    (no tightening was needed: the errors are ~1e-5 deg)."""
+    spec, b = builder.build(veh, statics.first_estimate(veh))
+    spec.delete(spec.joint("chassis_free"))
+    for t in [t for t in spec.tendons if t.name.startswith("body_mode_")]:
+        spec.delete(t)
+    for lump in b.lumps:
+        spec.delete(spec.joint(f"flex_{lump.name}"))
+    return spec.compile()
+
+
+@pytest.fixture(scope="module")
+def quasi_static(builtin):
+    return quasi_static_sweep(builtin)
+
+
+def quasi_static_sweep(builtin):
+    """All four wheels driven by their tyre controls: down to rebound, then a slow ramp
+    (55 mm/s) up to full bump; stroke, toe and camber sampled along the ramp."""
+    model = _fixed_body_model(builtin)
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    dt = model.opt.timestep
+    tyres = [model.actuator(f"tyre_{c}").id for c in SIDE]
+    spins = {c: model.joint(f"wheel_spin_{c}").id for c in SIDE}
+    ch = model.body("chassis").id
+    rot, origin = data.xmat[ch].reshape(3, 3).copy(), data.xpos[ch].copy()
+    u_lo, u_hi, t_down, t_ramp = -0.08, 0.085, 1.0, 3.0
+    rec = {c: [] for c in SIDE}
+    for i in range(int(round((t_down + t_ramp) / dt))):
+        t = i * dt
+        if t < t_down:
+            u = u_lo * 0.5 * (1 - np.cos(np.pi * t / t_down))
+        else:
+            u = u_lo + (u_hi - u_lo) * (t - t_down) / t_ramp
+        data.ctrl[tyres] = u
+        mujoco.mj_step(model, data)
+        if t >= t_down and i % 10 == 0:
+            for c in SIDE:
+                axis = rot.T @ data.xaxis[spins[c]]  # spin axis in body axes
+                wc = rot.T @ (data.site(f"wheel_centre_{c}").xpos - origin)
+                load = data.actuator_force[model.actuator(f"tyre_{c}").id]
+                rec[c].append((wc[2], *axis, load))
+    out = {}
+    for c in SIDE:
+        r = np.array(rec[c])
+        design_z = builtin.axle(AXLE[c]).hardpoints["wheel_centre"][2]
+        a = r[:, 1:4].copy()
+        a[:, 1] *= SIDE[c]  # mirror a left corner onto the right (DESIGN.md section 1)
+        out[c] = {"stroke": r[:, 0] * 1e3 - design_z, "toe": np.degrees(np.arctan2(-a[:, 0], a[:, 1])),
+                  "camber": np.degrees(np.arcsin(-a[:, 2])), "load": r[:, 4]}
+    return out
+
+
+@pytest.mark.parametrize("corner", list(SIDE))
+def test_quasi_static_toe_camber_match_the_kinematics_solver(quasi_static, builtin, corner):
+    q = quasi_static[corner]
+    s = q["stroke"]
+    assert s.min() < -60.0 and s.max() > 60.0, "the ramp must cover -60..+60 mm"
+    assert q["load"].min() > 0.0, "the tyre must stay loaded (it cannot pull)"
+    sel = np.abs(s) <= 60.0
+    assert sel.sum() > 150
+    ref = builtin.axle(AXLE[corner]).corner().curves(s[sel])
+    toe_err = np.abs(q["toe"][sel] - ref["toe"]).max()
+    camber_err = np.abs(q["camber"][sel] - ref["camber"]).max()
+    assert toe_err < 0.01 and camber_err < 0.01, (corner, toe_err, camber_err)
+    # not a flat comparison: the curves really change over the travel
+    assert np.ptp(ref["toe"]) > 0.1 and np.ptp(ref["camber"]) > 0.2
+
+
+# --- 6. closure during the paper's run --------------------------------------------------
+def test_link_closure_in_the_cleat_run(default_run, builtin):
+    """Tendon-link lengths against the hardpoint link lengths (not the run's own start) and
+    ball-joint anchor separation, every step of the 40 km/h 10 mm cleat run: < 0.05 mm."""
+    prep, sd, res = default_run
+    model = prep.model
+    worst = 0.0
+    n_links = 0
+    for c in SIDE:
+        axle = builtin.axle(AXLE[c])
+        for j in axle.template.joints:
+            if j.kind != "SS":
+                continue
+            design_m = np.linalg.norm(np.subtract(axle.hardpoints[f"{j.name}_outer"],
+                                                  axle.hardpoints[f"{j.name}_inner"])) * 1e-3
+            s = model.sensor(f"length_{j.name}_{c}")
+            worst = max(worst, float(np.abs(sd[:, s.adr[0]] - design_m).max()))
+            n_links += 1
+        if axle.template.name == "mcpherson":
+            a, b = model.sensor(f"pos_lower_ball_joint_arm_{c}"), model.sensor(f"pos_lower_ball_joint_{c}")
+            gap = np.linalg.norm(sd[:, a.adr[0]: a.adr[0] + 3] - sd[:, b.adr[0]: b.adr[0] + 3], axis=1)
+            worst = max(worst, float(gap.max()))
+    assert n_links == 2 + 10
+    assert worst < 5e-5, f"closure error {worst * 1e3:.4f} mm"
+    assert res.max_link_violation_m < 5e-5
+    # the run did load the linkage: the tyre loads swing by > 1 kN over the cleat
+    assert np.ptp(res.tyre_load_n["fr"]) > 1000.0
+
+
+# --- 7. static equilibrium and refusals -------------------------------------------------
+def test_static_equilibrium(vm, builtin):
+    info = vm.summary()
+    assert set(info["static_strokes_mm"]) == set(SIDE)
+    assert all(abs(s) < 2.0 for s in info["static_strokes_mm"].values()), info["static_strokes_mm"]
+    # independently: strokes from the settled keyframe itself, and it is at rest
+    m = vm.model
+    data = vm.settled_data()
+    ch = m.body("chassis").id
+    rot, origin = data.xmat[ch].reshape(3, 3), data.xpos[ch]
+    for c in SIDE:
+        design = builder.mirror(builtin.axle(AXLE[c]).hardpoints["wheel_centre"], SIDE[c])
+        z = (rot.T @ (data.site(f"wheel_centre_{c}").xpos - origin))[2] * 1e3
+        assert abs(z - design[2]) < 2.0, (c, z - design[2])
+        assert abs((z - design[2]) - info["static_strokes_mm"][c]) < 0.01
+    assert np.abs(data.qacc[:6]).max() < 0.05, data.qacc[:6]  # chassis: no residual acceleration
+    # the tyres carry the whole car's weight, split by the CG (moment balance about the axles)
+    loads = np.array([info["corner_loads_n"][c] for c in ("fl", "fr", "rl", "rr")])
+    weight = info["total_mass_kg"] * G
+    assert abs(loads.sum() / weight - 1.0) < 0.005
+    x_cg = (rot.T @ (data.subtree_com[ch] - origin))[0] * 1e3
+    xf = builtin.axle("front").hardpoints["tyre_contact"][0]
+    xr = builtin.axle("rear").hardpoints["tyre_contact"][0]
+    front_share = (xr - x_cg) / (xr - xf)
+    assert abs((loads[0] + loads[1]) / loads.sum() - front_share) < 0.01
+    assert abs(loads[0] - loads[1]) < 0.01 * loads[0] and abs(loads[2] - loads[3]) < 0.01 * loads[2]
+
+
+SHORT_TIE_ROD = ("tie_rod_inner = [1915.0, 330.0, 264.0]", "tie_rod_inner = [1867.0, 628.4, 264.8]")
+WEAK_PRELOAD = ("rate_n_per_mm = 28.0\n", "rate_n_per_mm = 28.0\npreload_n = 10.0\n")
+
+
+@pytest.mark.parametrize("edit,fragments", [
+    # a 76 mm tie rod: assembles over +-20 mm (so `vehicle check` passes) but not to -80 mm
+    (SHORT_TIE_ROD, ("axles.front.hardpoints", "no assembly at")),
+    # a 10 N preload: the wheel would sit about 140 mm in bump, beyond the 80 mm travel
+    (WEAK_PRELOAD, ("axles.front.spring.preload_n", "travel")),
+], ids=["linkage-cannot-assemble-over-travel", "preload-cannot-carry-the-load"])
+def test_generate_refuses_a_vehicle_that_cannot_stand(cli, exported_text, tmp_path, edit, fragments):
+    old, new = edit
+    assert exported_text.count(old) == 1
+    bad = tmp_path / "bad.toml"
+    bad.write_text(exported_text.replace(old, new))
+    out = tmp_path / "out"
+    r = cli("generate", "--vehicle", bad, "-o", out, cwd=tmp_path)
+    assert r.returncode == 2, (r.returncode, r.stderr)
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("ridesim: error: "), r.stderr
+    assert "Traceback" not in r.stderr
+    for frag in fragments:
+        assert frag in lines[0], lines[0]
+    assert r.stdout == ""
+    written = [p for p in tmp_path.rglob("*") if p.is_file() and p != bad]
+    assert written == [], written
