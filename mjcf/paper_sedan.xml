@@ -42,7 +42,7 @@
           <geom size="0.012 0.125" pos="-0.0075338 -0.0107626 -0.124308" quat="0.998614 -0.04311 0.030177 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.8 0.8 0.85 1"/>
           <body name="carrier_fl" pos="-0.032 -0.19 -0.531">
             <inertial pos="0 0 0" mass="14.4" diaginertia="0.12 0.12 0.06"/>
-            <joint name="strut_fl" type="slide" stiffness="28000" springref="-0.135501" damping="2800" pos="0.004 0.15 0.069" axis="0.0602704 0.0861006 0.994462"/>
+            <joint name="strut_fl" type="slide" stiffness="28000" springref="-0.135485" damping="2800" pos="0.004 0.15 0.069" axis="0.0602704 0.0861006 0.994462"/>
             <geom size="0.025 0.15" pos="0.0130406 0.162915 0.218169" quat="0.0526225 0.818097 -0.572668 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.3 0.3 0.35 1"/>
             <site name="lower_ball_joint_fl" size="0.008" pos="-0.008 0.034 -0.121"/>
             <site name="tie_rod_outer_fl" size="0.008" pos="0.131 0.069 0.009"/>
@@ -121,7 +121,7 @@
           <geom size="0.012 0.125" pos="-0.0075338 0.0107626 -0.124308" quat="0.998614 0.04311 0.030177 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.8 0.8 0.85 1"/>
           <body name="carrier_fr" pos="-0.032 0.19 -0.531">
             <inertial pos="0 0 0" mass="14.4" diaginertia="0.12 0.12 0.06"/>
-            <joint name="strut_fr" type="slide" stiffness="28000" springref="-0.135523" damping="2800" pos="0.004 -0.15 0.069" axis="0.0602704 -0.0861006 0.994462"/>
+            <joint name="strut_fr" type="slide" stiffness="28000" springref="-0.135537" damping="2800" pos="0.004 -0.15 0.069" axis="0.0602704 -0.0861006 0.994462"/>
             <geom size="0.025 0.15" pos="0.0130406 -0.162915 0.218169" quat="0.0526225 -0.818097 -0.572668 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.3 0.3 0.35 1"/>
             <site name="lower_ball_joint_fr" size="0.008" pos="-0.008 -0.034 -0.121"/>
             <site name="tie_rod_outer_fr" size="0.008" pos="0.131 -0.069 0.009"/>
@@ -268,89 +268,89 @@
       <joint joint="flex_steering" coef="-0.282356"/>
     </fixed>
     <fixed name="body_mode_3" stiffness="30686.4" damping="7.00701" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-0.56346"/>
-      <joint joint="flex_rear_left_mount" coef="-0.485363"/>
-      <joint joint="flex_front_left_end" coef="-2.13949"/>
-      <joint joint="flex_rear_left_end" coef="-2.01901"/>
-      <joint joint="flex_front_right_mount" coef="0.54485"/>
-      <joint joint="flex_rear_right_mount" coef="0.487915"/>
-      <joint joint="flex_front_right_end" coef="2.15059"/>
-      <joint joint="flex_rear_right_end" coef="2.04467"/>
-      <joint joint="flex_engine" coef="-0.00774701"/>
-      <joint joint="flex_driver" coef="0.555057"/>
-      <joint joint="flex_passenger" coef="-0.576439"/>
-      <joint joint="flex_vip" coef="-0.463513"/>
-      <joint joint="flex_rear_left_seat" coef="0.448536"/>
-      <joint joint="flex_floor" coef="0.263346"/>
-      <joint joint="flex_steering" coef="0.127538"/>
+      <joint joint="flex_front_left_mount" coef="2.33096"/>
+      <joint joint="flex_rear_left_mount" coef="0.00806572"/>
+      <joint joint="flex_front_left_end" coef="-1.60581"/>
+      <joint joint="flex_rear_left_end" coef="0.12623"/>
+      <joint joint="flex_front_right_mount" coef="-2.60723"/>
+      <joint joint="flex_rear_right_mount" coef="-0.00888499"/>
+      <joint joint="flex_front_right_end" coef="1.67087"/>
+      <joint joint="flex_rear_right_end" coef="0.128082"/>
+      <joint joint="flex_engine" coef="-0.22607"/>
+      <joint joint="flex_driver" coef="1.60174"/>
+      <joint joint="flex_passenger" coef="-1.85521"/>
+      <joint joint="flex_vip" coef="0.000195594"/>
+      <joint joint="flex_rear_left_seat" coef="-0.177338"/>
+      <joint joint="flex_floor" coef="2.01595"/>
+      <joint joint="flex_steering" coef="0.819004"/>
     </fixed>
     <fixed name="body_mode_4" stiffness="49528.7" damping="8.90202" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-2.24206"/>
-      <joint joint="flex_rear_left_mount" coef="2.19227"/>
-      <joint joint="flex_front_left_end" coef="1.25162"/>
-      <joint joint="flex_rear_left_end" coef="-1.4071"/>
-      <joint joint="flex_front_right_mount" coef="2.41285"/>
-      <joint joint="flex_rear_right_mount" coef="-2.19239"/>
-      <joint joint="flex_front_right_end" coef="-1.29322"/>
-      <joint joint="flex_rear_right_end" coef="1.24806"/>
-      <joint joint="flex_engine" coef="0.138216"/>
-      <joint joint="flex_driver" coef="-0.44999"/>
-      <joint joint="flex_passenger" coef="0.607561"/>
-      <joint joint="flex_vip" coef="-0.918321"/>
-      <joint joint="flex_rear_left_seat" coef="1.02842"/>
-      <joint joint="flex_floor" coef="-1.29925"/>
-      <joint joint="flex_steering" coef="-0.500393"/>
+      <joint joint="flex_front_left_mount" coef="-1.69705"/>
+      <joint joint="flex_rear_left_mount" coef="-0.221971"/>
+      <joint joint="flex_front_left_end" coef="0.889313"/>
+      <joint joint="flex_rear_left_end" coef="0.0521561"/>
+      <joint joint="flex_front_right_mount" coef="1.63242"/>
+      <joint joint="flex_rear_right_mount" coef="0.220506"/>
+      <joint joint="flex_front_right_end" coef="-0.876726"/>
+      <joint joint="flex_rear_right_end" coef="0.00378801"/>
+      <joint joint="flex_engine" coef="-0.0558026"/>
+      <joint joint="flex_driver" coef="2.0206"/>
+      <joint joint="flex_passenger" coef="-2.07824"/>
+      <joint joint="flex_vip" coef="-2.33731"/>
+      <joint joint="flex_rear_left_seat" coef="2.29698"/>
+      <joint joint="flex_floor" coef="0.346507"/>
+      <joint joint="flex_steering" coef="0.22167"/>
     </fixed>
     <fixed name="body_mode_5" stiffness="70638.3" damping="10.6311" springlength="0">
-      <joint joint="flex_front_left_mount" coef="2.76566"/>
-      <joint joint="flex_rear_left_mount" coef="2.5625"/>
-      <joint joint="flex_front_left_end" coef="-0.585857"/>
-      <joint joint="flex_rear_left_end" coef="-0.622176"/>
-      <joint joint="flex_front_right_mount" coef="-2.75776"/>
-      <joint joint="flex_rear_right_mount" coef="-2.56322"/>
-      <joint joint="flex_front_right_end" coef="0.581497"/>
-      <joint joint="flex_rear_right_end" coef="0.611913"/>
-      <joint joint="flex_engine" coef="0.00367125"/>
-      <joint joint="flex_driver" coef="-1.52123"/>
-      <joint joint="flex_passenger" coef="1.53011"/>
-      <joint joint="flex_vip" coef="0.930462"/>
-      <joint joint="flex_rear_left_seat" coef="-0.924185"/>
-      <joint joint="flex_floor" coef="-0.0386527"/>
-      <joint joint="flex_steering" coef="-0.102028"/>
+      <joint joint="flex_front_left_mount" coef="2.50123"/>
+      <joint joint="flex_rear_left_mount" coef="-0.235522"/>
+      <joint joint="flex_front_left_end" coef="-0.347849"/>
+      <joint joint="flex_rear_left_end" coef="-0.0416346"/>
+      <joint joint="flex_front_right_mount" coef="-2.3611"/>
+      <joint joint="flex_rear_right_mount" coef="0.234355"/>
+      <joint joint="flex_front_right_end" coef="0.310284"/>
+      <joint joint="flex_rear_right_end" coef="-0.0929979"/>
+      <joint joint="flex_engine" coef="0.109577"/>
+      <joint joint="flex_driver" coef="-1.39323"/>
+      <joint joint="flex_passenger" coef="1.52475"/>
+      <joint joint="flex_vip" coef="-2.41464"/>
+      <joint joint="flex_rear_left_seat" coef="2.50662"/>
+      <joint joint="flex_floor" coef="-1.05298"/>
+      <joint joint="flex_steering" coef="-0.508313"/>
     </fixed>
     <fixed name="body_mode_6" stiffness="90579.7" damping="12.0386" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-1.01623"/>
-      <joint joint="flex_rear_left_mount" coef="-1.78472"/>
-      <joint joint="flex_front_left_end" coef="-0.188356"/>
-      <joint joint="flex_rear_left_end" coef="-0.066401"/>
-      <joint joint="flex_front_right_mount" coef="1.25367"/>
-      <joint joint="flex_rear_right_mount" coef="1.78761"/>
-      <joint joint="flex_front_right_end" coef="0.137675"/>
-      <joint joint="flex_rear_right_end" coef="-0.145394"/>
-      <joint joint="flex_engine" coef="0.200114"/>
-      <joint joint="flex_driver" coef="-2.15912"/>
-      <joint joint="flex_passenger" coef="2.37362"/>
-      <joint joint="flex_vip" coef="1.38862"/>
-      <joint joint="flex_rear_left_seat" coef="-1.23869"/>
-      <joint joint="flex_floor" coef="-1.58724"/>
-      <joint joint="flex_steering" coef="-0.683256"/>
+      <joint joint="flex_front_left_mount" coef="-1.43012"/>
+      <joint joint="flex_rear_left_mount" coef="0.056194"/>
+      <joint joint="flex_front_left_end" coef="-1.57655"/>
+      <joint joint="flex_rear_left_end" coef="-2.37265"/>
+      <joint joint="flex_front_right_mount" coef="1.51245"/>
+      <joint joint="flex_rear_right_mount" coef="-0.0534089"/>
+      <joint joint="flex_front_right_end" coef="1.56371"/>
+      <joint joint="flex_rear_right_end" coef="2.30518"/>
+      <joint joint="flex_engine" coef="0.0746659"/>
+      <joint joint="flex_driver" coef="-0.0301032"/>
+      <joint joint="flex_passenger" coef="0.101438"/>
+      <joint joint="flex_vip" coef="-0.500713"/>
+      <joint joint="flex_rear_left_seat" coef="0.550532"/>
+      <joint joint="flex_floor" coef="-0.476991"/>
+      <joint joint="flex_steering" coef="-0.173009"/>
     </fixed>
     <fixed name="body_mode_7" stiffness="127008" damping="14.2553" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-1.74124"/>
-      <joint joint="flex_rear_left_mount" coef="1.08106"/>
-      <joint joint="flex_front_left_end" coef="0.189531"/>
-      <joint joint="flex_rear_left_end" coef="-0.145347"/>
-      <joint joint="flex_front_right_mount" coef="1.59052"/>
-      <joint joint="flex_rear_right_mount" coef="-1.08014"/>
-      <joint joint="flex_front_right_end" coef="-0.15017"/>
-      <joint joint="flex_rear_right_end" coef="0.28889"/>
-      <joint joint="flex_engine" coef="-0.119026"/>
-      <joint joint="flex_driver" coef="1.05075"/>
-      <joint joint="flex_passenger" coef="-1.19153"/>
-      <joint joint="flex_vip" coef="2.77349"/>
-      <joint joint="flex_rear_left_seat" coef="-2.87193"/>
-      <joint joint="flex_floor" coef="1.13353"/>
-      <joint joint="flex_steering" coef="0.519355"/>
+      <joint joint="flex_front_left_mount" coef="0.665681"/>
+      <joint joint="flex_rear_left_mount" coef="3.9817"/>
+      <joint joint="flex_front_left_end" coef="0.763273"/>
+      <joint joint="flex_rear_left_end" coef="-0.905055"/>
+      <joint joint="flex_front_right_mount" coef="-0.707561"/>
+      <joint joint="flex_rear_right_mount" coef="-3.98378"/>
+      <joint joint="flex_front_right_end" coef="-0.758405"/>
+      <joint joint="flex_rear_right_end" coef="0.937255"/>
+      <joint joint="flex_engine" coef="-0.0398315"/>
+      <joint joint="flex_driver" coef="-0.0139568"/>
+      <joint joint="flex_passenger" coef="-0.0212664"/>
+      <joint joint="flex_vip" coef="0.0142445"/>
+      <joint joint="flex_rear_left_seat" coef="-0.0388387"/>
+      <joint joint="flex_floor" coef="0.206564"/>
+      <joint joint="flex_steering" coef="0.0736196"/>
     </fixed>
     <fixed name="body_mode_8" stiffness="477689" damping="27.646" springlength="0">
       <joint joint="flex_front_left_mount" coef="4.64935"/>
@@ -370,7 +370,7 @@
       <joint joint="flex_steering" coef="-0.360022"/>
     </fixed>
     <fixed name="body_mode_9" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="4.71001e-17"/>
+      <joint joint="flex_front_left_mount" coef="-4.75807e-17"/>
       <joint joint="flex_rear_left_mount" coef="4.05384"/>
       <joint joint="flex_front_left_end" coef="-0.145777"/>
       <joint joint="flex_rear_left_end" coef="-0.82653"/>
@@ -387,8 +387,8 @@
       <joint joint="flex_steering" coef="-0.0229525"/>
     </fixed>
     <fixed name="body_mode_10" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-2.77811e-17"/>
-      <joint joint="flex_rear_left_mount" coef="-4.59676e-17"/>
+      <joint joint="flex_front_left_mount" coef="-1.38061e-16"/>
+      <joint joint="flex_rear_left_mount" coef="1.42085e-16"/>
       <joint joint="flex_front_left_end" coef="2.50911"/>
       <joint joint="flex_rear_left_end" coef="-1.10945"/>
       <joint joint="flex_front_right_mount" coef="0.024716"/>
@@ -404,9 +404,9 @@
       <joint joint="flex_steering" coef="0.0382844"/>
     </fixed>
     <fixed name="body_mode_11" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-6.33506e-17"/>
-      <joint joint="flex_rear_left_mount" coef="2.98018e-16"/>
-      <joint joint="flex_front_left_end" coef="3.82142e-16"/>
+      <joint joint="flex_front_left_mount" coef="-6.95473e-17"/>
+      <joint joint="flex_rear_left_mount" coef="1.99841e-16"/>
+      <joint joint="flex_front_left_end" coef="-2.04431e-17"/>
       <joint joint="flex_rear_left_end" coef="1.66904"/>
       <joint joint="flex_front_right_mount" coef="0.289831"/>
       <joint joint="flex_rear_right_mount" coef="0.0159867"/>
@@ -421,10 +421,10 @@
       <joint joint="flex_steering" coef="0.22723"/>
     </fixed>
     <fixed name="body_mode_12" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="7.14113e-17"/>
-      <joint joint="flex_rear_left_mount" coef="-1.15502e-16"/>
-      <joint joint="flex_front_left_end" coef="-4.32284e-17"/>
-      <joint joint="flex_rear_left_end" coef="7.29073e-17"/>
+      <joint joint="flex_front_left_mount" coef="-7.10029e-17"/>
+      <joint joint="flex_rear_left_mount" coef="6.29537e-17"/>
+      <joint joint="flex_front_left_end" coef="-9.31297e-17"/>
+      <joint joint="flex_rear_left_end" coef="2.64925e-17"/>
       <joint joint="flex_front_right_mount" coef="2.06258"/>
       <joint joint="flex_rear_right_mount" coef="0.112152"/>
       <joint joint="flex_front_right_end" coef="-0.164982"/>
@@ -438,11 +438,11 @@
       <joint joint="flex_steering" coef="1.14901"/>
     </fixed>
     <fixed name="body_mode_13" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="1.49579e-16"/>
-      <joint joint="flex_rear_left_mount" coef="1.06788e-17"/>
-      <joint joint="flex_front_left_end" coef="-7.78924e-17"/>
-      <joint joint="flex_rear_left_end" coef="8.22126e-18"/>
-      <joint joint="flex_front_right_mount" coef="-1.2548e-16"/>
+      <joint joint="flex_front_left_mount" coef="6.36419e-17"/>
+      <joint joint="flex_rear_left_mount" coef="-4.8358e-17"/>
+      <joint joint="flex_front_left_end" coef="1.18652e-17"/>
+      <joint joint="flex_rear_left_end" coef="2.19245e-17"/>
+      <joint joint="flex_front_right_mount" coef="-2.88246e-17"/>
       <joint joint="flex_rear_right_mount" coef="0.0104622"/>
       <joint joint="flex_front_right_end" coef="-0.0079915"/>
       <joint joint="flex_rear_right_end" coef="-0.00114364"/>
@@ -455,44 +455,44 @@
       <joint joint="flex_steering" coef="3.02776"/>
     </fixed>
     <fixed name="body_mode_14" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-8.08187e-17"/>
-      <joint joint="flex_rear_left_mount" coef="-2.79482e-16"/>
-      <joint joint="flex_front_left_end" coef="-4.12809e-16"/>
-      <joint joint="flex_rear_left_end" coef="-7.4955e-17"/>
-      <joint joint="flex_front_right_mount" coef="3.05878e-16"/>
-      <joint joint="flex_rear_right_mount" coef="4.20523e-17"/>
-      <joint joint="flex_front_right_end" coef="1.3531e-16"/>
-      <joint joint="flex_rear_right_end" coef="-1.22042e-16"/>
+      <joint joint="flex_front_left_mount" coef="3.86138e-16"/>
+      <joint joint="flex_rear_left_mount" coef="-4.04342e-17"/>
+      <joint joint="flex_front_left_end" coef="-1.34458e-16"/>
+      <joint joint="flex_rear_left_end" coef="-1.06836e-16"/>
+      <joint joint="flex_front_right_mount" coef="-1.33317e-16"/>
+      <joint joint="flex_rear_right_mount" coef="-9.14576e-17"/>
+      <joint joint="flex_front_right_end" coef="6.74455e-17"/>
+      <joint joint="flex_rear_right_end" coef="-8.12019e-17"/>
       <joint joint="flex_engine" coef="4.20727"/>
       <joint joint="flex_driver" coef="2.46497"/>
       <joint joint="flex_passenger" coef="2.46497"/>
       <joint joint="flex_vip" coef="1.46053"/>
       <joint joint="flex_rear_left_seat" coef="1.46053"/>
-      <joint joint="flex_floor" coef="1.15984e-13"/>
-      <joint joint="flex_steering" coef="-1.29344e-13"/>
+      <joint joint="flex_floor" coef="7.2902e-14"/>
+      <joint joint="flex_steering" coef="-8.16224e-14"/>
     </fixed>
     <fixed name="body_mode_15" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-1.08146e-17"/>
-      <joint joint="flex_rear_left_mount" coef="7.72532e-17"/>
-      <joint joint="flex_front_left_end" coef="-4.60827e-17"/>
-      <joint joint="flex_rear_left_end" coef="-1.63968e-16"/>
-      <joint joint="flex_front_right_mount" coef="4.40096e-17"/>
-      <joint joint="flex_rear_right_mount" coef="4.31699e-17"/>
-      <joint joint="flex_front_right_end" coef="1.10178e-15"/>
-      <joint joint="flex_rear_right_end" coef="-6.38857e-17"/>
-      <joint joint="flex_engine" coef="6.0054e-17"/>
+      <joint joint="flex_front_left_mount" coef="-1.1064e-16"/>
+      <joint joint="flex_rear_left_mount" coef="-9.6967e-17"/>
+      <joint joint="flex_front_left_end" coef="5.43397e-17"/>
+      <joint joint="flex_rear_left_end" coef="6.28142e-17"/>
+      <joint joint="flex_front_right_mount" coef="6.08496e-16"/>
+      <joint joint="flex_rear_right_mount" coef="-6.67254e-18"/>
+      <joint joint="flex_front_right_end" coef="-2.0485e-16"/>
+      <joint joint="flex_rear_right_end" coef="1.3668e-16"/>
+      <joint joint="flex_engine" coef="5.74583e-17"/>
       <joint joint="flex_driver" coef="1.83032"/>
       <joint joint="flex_passenger" coef="1.83032"/>
       <joint joint="flex_vip" coef="-2.96479"/>
       <joint joint="flex_rear_left_seat" coef="-2.96479"/>
-      <joint joint="flex_floor" coef="3.4191e-13"/>
-      <joint joint="flex_steering" coef="-3.89984e-13"/>
+      <joint joint="flex_floor" coef="4.43951e-15"/>
+      <joint joint="flex_steering" coef="-6.30211e-15"/>
     </fixed>
-    <spatial name="tie_rod_fl" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.412922">
+    <spatial name="tie_rod_fl" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.412915">
       <site site="tie_rod_inner_fl"/>
       <site site="tie_rod_outer_fl"/>
     </spatial>
-    <spatial name="tie_rod_fr" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.412931">
+    <spatial name="tie_rod_fr" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.412937">
       <site site="tie_rod_inner_fr"/>
       <site site="tie_rod_outer_fr"/>
     </spatial>
@@ -516,7 +516,7 @@
       <site site="upper_trailing_inner_rl"/>
       <site site="upper_trailing_outer_rl"/>
     </spatial>
-    <spatial name="spring_rl" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516332">
+    <spatial name="spring_rl" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516316">
       <site site="spring_lower_rl"/>
       <site site="spring_upper_rl"/>
     </spatial>
@@ -540,7 +540,7 @@
       <site site="upper_trailing_inner_rr"/>
       <site site="upper_trailing_outer_rr"/>
     </spatial>
-    <spatial name="spring_rr" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516342">
+    <spatial name="spring_rr" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516356">
       <site site="spring_lower_rr"/>
       <site site="spring_upper_rr"/>
     </spatial>
@@ -637,6 +637,6 @@
   </sensor>
 
   <keyframe>
-    <key name="settled" qpos="0.000891657 -2.17688e-07 0.0500774 0.999991 -4.44054e-08 -0.00421543 2.79425e-08 0.000207523 1 -1.06191e-06 9.34352e-07 1.46422e-07 1.32141e-05 -0.00176244 -3.76649e-05 0.000272857 -5.78053e-05 5.87509e-06 -0.000261263 1 3.47379e-06 4.75612e-05 3.86681e-05 -0.00166919 0.000394942 0.000491981 0.000266602 1 -3.12196e-06 -2.73214e-06 3.05193e-07 -3.91419e-05 0.00176977 -0.000111539 0.000231615 -4.98204e-05 -5.04887e-06 -0.000225135 1 -2.99627e-06 4.09967e-05 -3.33307e-05 0.00168232 0.000424156 0.000451496 0.000176352 -0.000142636 -8.16513e-05 -8.13602e-05 -5.41522e-05 -7.78834e-05 -8.81548e-05"/>
+    <key name="settled" qpos="0.000891656 -3.14466e-07 0.0500775 0.999991 -2.67346e-07 -0.00421542 1.02542e-08 0.000189847 1 -2.36488e-06 2.07754e-06 2.87798e-07 2.95338e-05 -0.00176015 -8.41717e-05 0.00026279 -5.55626e-05 5.64256e-06 -0.000251114 1 3.3399e-06 4.57175e-05 3.71691e-05 -0.00167287 0.0004168 0.000492004 0.000283251 1 -4.3584e-06 -3.81443e-06 4.37972e-07 -5.46009e-05 0.00177193 -0.000155596 0.00024001 -5.17178e-05 -5.24479e-06 -0.000233719 1 -3.10994e-06 4.25568e-05 -3.45991e-05 0.00167919 0.000396153 0.000444512 0.000175021 -0.000182434 -4.01895e-05 -8.02347e-05 -5.42509e-05 -0.000112106 -0.000123878"/>
   </keyframe>
 </mujoco>

@@ -67,7 +67,8 @@ def _intended_shapes(model, body_builder, veh) -> np.ndarray:
 
     Raw shapes (the torsion/bending polynomials of the lump layout) -> Gram matrix in the
     lumps' effective mass (core condensed out, from MuJoCo's mass matrix) -> Cholesky:
-    Phi = S R^-1 keeps the span of the first k shapes for every k (= Gram-Schmidt in order).
+    Phi = S R^-1 keeps the span of the first k shapes for every k (= Gram-Schmidt in the
+    builder's priority order, flexbody.ORTHONORMALISE_ORDER).
     """
     from ridesim.mjcf import flexbody
 
@@ -81,8 +82,12 @@ def _intended_shapes(model, body_builder, veh) -> np.ndarray:
                                                                              m[np.ix_(rigid, dofs)])
     raw = flexbody.intended_shapes(body_builder.lumps, veh.axle("front").hardpoints["wheel_centre"][0],
                                    veh.axle("rear").hardpoints["wheel_centre"][0])
+    order = list(flexbody.ORTHONORMALISE_ORDER)  # Gram-Schmidt priority, then back to Table 14 order
+    raw = raw[:, order]
     r = np.linalg.cholesky(raw.T @ m_eff @ raw).T
-    return raw @ np.linalg.inv(r)
+    phi = np.empty_like(raw)
+    phi[:, order] = raw @ np.linalg.inv(r)
+    return phi
 
 
 def _antisymmetric_fraction(shape: np.ndarray, lumps) -> float:

@@ -2,8 +2,10 @@
 
 Mass matrix from MuJoCo (mj_fullM); stiffness by central differences of MuJoCo's
 passive forces (qfrc_passive) in the lump coordinates; generalised eigenproblem
-K v = w^2 M v. Each elastic mode's shape is named by its best modal assurance
-criterion (MAC) against the intended shapes of flexbody.py, not by its order.
+K v = w^2 M v. Each elastic mode is named from its own shape, not its order: torsion
+or bending by its left/right antisymmetry, "rear" when most of its kinetic energy is
+in the rear of the body, "1st" for the lowest of its kind; and its modal assurance
+criterion (MAC) against the intended shapes of flexbody.py is reported.
 """
 from __future__ import annotations
 
@@ -19,12 +21,18 @@ from ridesim.vehicle import Vehicle
 FD_STEP_M = 1e-6
 
 
+REAR_SHARE_MIN = 0.55  # a torsion mode is "rear" when this share of its kinetic energy is behind
+REAR_XI = 0.3  # ... the lumps past this point (xi: -1 front axle, +1 rear axle)
+
+
 @dataclass(frozen=True)
 class Mode:
     mode: int
-    shape: str  # intended Table 14 shape this mode matches best
-    matched_mode: int  # which Table 14 mode that is
+    shape: str  # named from the mode's own measures (symmetry, where its energy is)
+    matched_mode: int  # the intended Table 14 shape it matches best (MAC)
     mac: float
+    antisymmetry: float  # 1 = left/right antisymmetric (torsion), 0 = symmetric (bending)
+    rear_share: float  # share of modal kinetic energy in the rear of the body
     model_hz: float
     test_hz: float
     paper_model_hz: float
@@ -71,13 +79,35 @@ def body_modes(vehicle: Vehicle) -> list[Mode]:
     w2, vecs = w2[order], vecs[:, order]
     elastic = np.flatnonzero(w2 > (2 * np.pi * 1.0) ** 2)[: len(flexbody.TABLE14)]
     dofs = lump_dofs(model, b.lumps)
-    intended = b.coupling.basis[:, : len(flexbody.TABLE14)] if b.coupling is not None else None
-    out = []
+    intended = b.coupling.basis[:, : len(flexbody.TABLE14)]
+    masses = np.array([l.mass_kg for l in b.lumps])
+    xf, xr = (vehicle.axle(a).hardpoints["wheel_centre"][0] for a in ("front", "rear"))
+    rear = (np.array([l.pos_mm[0] for l in b.lumps]) - 0.5 * (xf + xr)) / (0.5 * (xr - xf)) > REAR_XI
+    out, seen = [], set()
     for n, i in enumerate(elastic):
         shape = vecs[dofs, i]
         macs = [flexbody.mac(shape, intended[:, j]) for j in range(intended.shape[1])]
         best = int(np.argmax(macs))
+        anti = antisymmetry(shape, b.lumps)
+        energy = masses * shape**2
+        rear_share = float(energy[rear].sum() / energy.sum())
+        kind = "torsion" if anti > 0.5 else "bending"
+        label = f"1st {kind}" if kind not in seen else ("rear " + kind if rear_share >= REAR_SHARE_MIN else kind)
+        seen.add(kind)
         row = flexbody.TABLE14[n]
-        out.append(Mode(n + 1, flexbody.TABLE14[best][1], best + 1, float(macs[best]),
+        out.append(Mode(n + 1, label, best + 1, float(macs[best]), anti, rear_share,
                         float(np.sqrt(w2[i]) / (2 * np.pi)), row[2], row[3]))
     return out
+
+
+def antisymmetry(shape: np.ndarray, lumps) -> float:
+    """Mass-weighted share of the mirrored lump pairs' motion that is antisymmetric."""
+    pos = {tuple(np.round(l.pos_mm, 6)): k for k, l in enumerate(lumps)}
+    num = den = 0.0
+    for k, l in enumerate(lumps):
+        j = pos.get((round(l.pos_mm[0], 6), round(-l.pos_mm[1], 6), round(l.pos_mm[2], 6)))
+        if j is None or j == k:
+            continue
+        num += l.mass_kg * (shape[k] - shape[j]) ** 2
+        den += 2.0 * l.mass_kg * (shape[k] ** 2 + shape[j] ** 2)
+    return num / den if den > 0 else 0.0

@@ -95,7 +95,7 @@ def intended_shapes(lumps: list[Lump], x_front: float, x_rear: float) -> np.ndar
             eta * (xi**3 - 0.8 * xi),      # torsion, three nodes
             eta * (xi**4 - 0.9 * xi**2),   # torsion, four nodes
             eta * rear**2,                 # rear torsion: twist of the rear end
-            eta * rear**3,                 # rear torsion, higher
+            eta * rear**2 * (xi - 1.1),    # rear torsion with a node between rear mounts and rear end
         ],
         axis=1,
     )
@@ -138,10 +138,18 @@ class ModalCoupling:
     target_hz: np.ndarray  # (7,)
 
 
+# Gram-Schmidt keeps the first shapes it is given exactly: the global torsion and bending,
+# then the two rear torsions (whose locality defines them); the generic torsions 3-5 absorb
+# the orthogonalisation.
+ORTHONORMALISE_ORDER = (0, 1, 5, 6, 2, 3, 4)
+
+
 def design(m_full: np.ndarray, shapes: np.ndarray, target_hz, damping_ratio: float) -> ModalCoupling:
     """Stiffness and damping couplings that give the body the target free-free modes."""
     m_eff = effective_mass(m_full)
-    phi = m_orthonormal(shapes, m_eff)
+    order = list(ORTHONORMALISE_ORDER)
+    phi = m_orthonormal(shapes[:, order], m_eff)
+    phi[:, order] = phi[:, : len(order)].copy()
     hz = np.full(phi.shape[1], STIFF_MODE_HZ)
     hz[: len(target_hz)] = target_hz
     w = 2.0 * np.pi * hz
