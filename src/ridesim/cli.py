@@ -146,14 +146,16 @@ def cmd_modal(args) -> int:
     modes = modal.body_modes(_vehicle(args))
     if args.json:
         _emit_json({"modes": [{"mode": m.mode, "shape": m.shape, "test_hz": m.test_hz,
-                               "paper_model_hz": m.paper_model_hz, "model_hz": m.model_hz, "mac": m.mac}
+                               "paper_model_hz": m.paper_model_hz, "model_hz": m.model_hz, "mac": m.mac,
+                               "antisymmetry": m.antisymmetry, "rear_energy_share": m.rear_share}
                               for m in modes]})
         return 0
     print("Free-free body modes of the generated model (cf. paper Table 14)")
-    print(f"{'mode':>4}  {'shape (MAC)':24} {'test Hz':>8} {'paper Hz':>9} {'ridesim Hz':>11} "
-          f"{'vs test':>8} {'vs paper':>9}")
+    print(f"{'mode':>4}  {'shape':14} {'antisym':>7} {'rear':>5} {'MAC':>6} {'test Hz':>8} {'paper Hz':>9} "
+          f"{'ridesim Hz':>11} {'vs test':>8} {'vs paper':>9}")
     for m in modes:
-        print(f"{m.mode:4d}  {m.shape + f' ({m.mac:.3f})':24} {m.test_hz:8.2f} {m.paper_model_hz:9.2f} "
+        print(f"{m.mode:4d}  {m.shape:14} {m.antisymmetry:7.3f} {m.rear_share:5.2f} {m.mac:6.3f} "
+              f"{m.test_hz:8.2f} {m.paper_model_hz:9.2f} "
               f"{m.model_hz:11.2f} {100 * (m.model_hz / m.test_hz - 1):+7.2f}% "
               f"{100 * (m.model_hz / m.paper_model_hz - 1):+8.2f}%")
     return 0
@@ -275,6 +277,52 @@ def _add_run_options(sp, duration: float = 3.0) -> None:
     sp.add_argument("--timestep", type=float, default=0.0005, metavar="S")
 
 
+def cmd_sweep(args) -> int:
+    from ridesim import files, study, sweep
+
+    executor, workers = args.executor, args.workers
+    if args.scheduler or args.dask_local is not None:
+        if args.scheduler and args.dask_local is not None:
+            raise UserError("give --scheduler (an existing Dask cluster) or --dask-local N, not both")
+        if executor not in (None, "dask"):
+            raise UserError(f"--executor {executor}: --scheduler and --dask-local run on Dask (--executor dask)")
+        executor, workers = "dask", args.dask_local if args.dask_local is not None else workers
+    for name, n in (("--workers", args.workers), ("--dask-local", args.dask_local)):
+        if n is not None and n < 1:
+            raise UserError(f"{name}: found {n}, expected >= 1")
+    for fig in (args.plot, args.tornado):
+        if fig:
+            files.check_figure_path(fig)  # before any run
+    run = {"road": args.road, "speed_kph": args.speed, "duration_s": args.duration, "tyre": args.tyre,
+           "timestep_s": args.timestep, "settle_s": args.settle}
+    st = study.from_options(args.study, args.vehicle, args.param, args.outputs, args.design, args.samples,
+                            args.seed, run)
+    results = study.results_path(args.results, args.study)
+    store = sweep.Store(args.store or study.default_store(results))
+    executor = executor or "processes"
+    print(f"{st.describe()}; executor {executor}; store {store.folder}", file=sys.stderr)
+    try:
+        out = study.run(st, executor, workers, store, args.scheduler)
+    except sweep.SweepInterrupted as e:
+        print(f"ridesim: {e}; run the same command again to resume (finished runs are not repeated)",
+              file=sys.stderr)
+        return 130
+    parquet = study.write_results(results, out)
+    figures = {}
+    if args.plot:
+        study.plot_response(args.plot, out)
+        figures["plot"] = args.plot
+    if args.tornado:
+        study.plot_tornado(args.tornado, out)
+        figures["tornado"] = args.tornado
+    if args.json:
+        _emit_json(study.as_json(out, results, parquet, store.folder, executor, workers, figures))
+        return 0
+    print(study.table(out))
+    print(study.summary(out, results, parquet, store.folder, executor, figures))
+    return 0
+
+
 # --- parser ----------------------------------------------------------------------------
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="ridesim", description="Full-vehicle ride simulation and "
@@ -367,6 +415,39 @@ def build_parser() -> argparse.ArgumentParser:
                     help="slow motion: 4 plays four times slower than real time (default 1)")
     rn.add_argument("--at", type=float, default=None, metavar="S", help=".png still: time shown (default: the end)")
     rn.add_argument("--json", action="store_true", help="print a JSON summary on stdout")
+
+    sw = add("sweep", cmd_sweep, "parameter sweep / DP study of ride runs and kinematic indices, on serial, "
+             "threads, processes or Dask; resumable")
+    sw.add_argument("study", nargs="?", metavar="STUDY.toml", help="study file (or give --param flags)")
+    sw.add_argument("--param", action="append", metavar="NAME=LOW:HIGH[:N]|V1,V2,...",
+                    help="a parameter (repeatable): vehicle key path (axles.rear.spring.rate_n_per_mm), DP move "
+                    "in mm (dp.front.lower_ball_joint.z), run.speed_kph or road.height_mm; LOW:HIGH:N for a grid")
+    sw.add_argument("--output", "--outputs", dest="outputs", action="append", metavar="NAME",
+                    help="output(s), repeatable or comma-separated: rmsi_mean.vip, a_w.driver, vdv.*, "
+                    "max_link_violation_mm, index.front.toe (default rmsi_mean.*)")
+    sw.add_argument("--design", choices=("grid", "list", "lhs", "sobol"), default=None, help="default: grid")
+    sw.add_argument("--samples", type=int, default=None, metavar="N", help="points of an lhs/sobol design")
+    sw.add_argument("--seed", type=int, default=None, help="seed of an lhs/sobol design (default 0)")
+    sw.add_argument("--road", default=None, help="road spec of the runs (default: the study's, else bar)")
+    sw.add_argument("--speed", type=float, default=None, metavar="KPH")
+    sw.add_argument("--duration", type=float, default=None, metavar="S")
+    sw.add_argument("--settle", type=float, default=None, metavar="S", help="start of the metrics window")
+    sw.add_argument("--tyre", choices=("envelope", "point"), default=None)
+    sw.add_argument("--timestep", type=float, default=None, metavar="S")
+    sw.add_argument("--executor", choices=("serial", "threads", "processes", "dask"), default=None,
+                    help="default: processes")
+    sw.add_argument("--workers", type=int, default=None, metavar="N", help="default: CPU cores")
+    sw.add_argument("--scheduler", default=None, metavar="tcp://HOST:PORT", help="run on an existing Dask cluster")
+    sw.add_argument("--dask-local", type=int, default=None, metavar="N",
+                    help="run on a local Dask cluster of N workers (loopback only)")
+    sw.add_argument("--store", default=None, metavar="DIR",
+                    help="result store; finished runs are skipped on a rerun (default: RESULTS.store beside -o)")
+    sw.add_argument("-o", "--results", default=None, metavar="FILE.csv",
+                    help="one row per run (default: STUDY_results.csv, or sweep_results.csv); .parquet too "
+                    "when pyarrow is installed")
+    sw.add_argument("--plot", metavar="FILE.png", help="each output against each parameter")
+    sw.add_argument("--tornado", metavar="FILE.png", help="sensitivities: each parameter's effect on each output")
+    sw.add_argument("--json", action="store_true")
 
     vh = sub.add_parser("vehicle", help="export or check a vehicle file")
     vsub = vh.add_subparsers(dest="action", required=True)
