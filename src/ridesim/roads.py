@@ -477,3 +477,24 @@ def road_from_spec(spec: dict | str) -> Road:
         return cls(**kwargs)
     except ValueError as err:
         raise RoadError(f"road spec {spec!r}: {err}") from None
+
+
+def load_road_file(path: str | Path) -> dict:
+    """A road described in TOML: a ``[road]`` table (or the top level) with ``kind`` and its keys."""
+    import tomllib
+
+    p = Path(path)
+    try:
+        doc = tomllib.loads(p.read_text())
+    except OSError as err:
+        raise RoadError(f"{p}: cannot read the road file ({err.strerror})") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as err:
+        raise RoadError(f"{p}: TOML syntax error: {err}") from None
+    table = doc.get("road", doc)
+    if not isinstance(table, dict):
+        raise RoadError(f"{p}: road: found {table!r}, expected a table with kind = ... and its keys")
+    try:
+        road_from_spec(table)  # validate now, with the file named in the error
+    except RoadError as err:
+        raise RoadError(f"{p}: {err}") from None
+    return dict(table)
