@@ -194,3 +194,19 @@ def test_bad_specs_raise_value_error_naming_the_problem(spec, message):
     with pytest.raises(UserError, match=message) as info:  # a ValueError the CLI prints on one line
         road_from_spec(spec)
     assert str(info.value).startswith(f"road spec {spec!r}: ")
+
+
+def test_road_file_gives_the_same_road_and_names_itself_in_errors(tmp_path):
+    from ridesim.roads import RoadError, load_road_file, road_from_spec
+
+    good = tmp_path / "bump.toml"
+    good.write_text('[road]\nkind = "haversine"\nheight_mm = 15\nlength_mm = 400\n')
+    road = road_from_spec(load_road_file(good))
+    x = np.linspace(4.9, 5.5, 601)
+    ref = road_from_spec("haversine:height_mm=15,length_mm=400")
+    assert np.array_equal(road.height(x, "left"), ref.height(x, "left"))
+    assert abs(road.height(np.array([5.2]), "right")[0] - 0.015) < 1e-12
+    bad = tmp_path / "bad.toml"
+    bad.write_text('[road]\nkind = "haversin"\n')
+    with pytest.raises(RoadError, match=r"bad\.toml.*did you mean 'haversine'"):
+        load_road_file(bad)
