@@ -338,7 +338,7 @@ def test_cli_design_matrix_outputs_and_errors(tmp_path):
     rows = list(csv.reader(io.StringIO(csv_path.read_text())))
     assert len(rows) == 4 and len(rows[0]) == 28 and rows[1][0] == "FR1 toe"
     assert png.stat().st_size > 10_000
-    bad = _cli("design-matrix", "--kind", "ride", check=False)
+    bad = _cli("design-matrix", "--kind", "ride", "--dps", "99", check=False)  # no such DP (ride matrices exist now)
     assert bad.returncode == 2 and bad.stdout == ""
     bad = _cli("design-matrix", "--method", "fd", "--step", "-1", check=False)
     assert bad.returncode == 2 and bad.stderr.startswith("ridesim: error:") and bad.stderr.count("\n") == 1

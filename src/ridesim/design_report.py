@@ -192,7 +192,8 @@ def result_json(result: SequentialResult) -> dict:
 # --- whole reports ---------------------------------------------------------------------------------
 def matrix_report(dm: DesignMatrix, cl: Classification, dominant, mtype, checks=None) -> str:
     """What `ridesim design-matrix` prints: the FR values, Table 8/9 layout, type, dominant DPs."""
-    lines = [f"{dm.kind.upper()} design matrix (Eq. 6), {dm.axle} axle: {len(dm.frs)} FRs x {len(dm.dps)} DPs, "
+    eq = "Eq. 11" if dm.kind == "ride" else "Eq. 6"
+    lines = [f"{dm.kind.upper()} design matrix ({eq}), {dm.axle} axle: {len(dm.frs)} FRs x {len(dm.dps)} DPs, "
              f"A_ij = dFR_i/dDP_j in {dm.units}, method {dm.method}"
              + (f" (step {dm.meta['step_mm']:g} mm)" if "step_mm" in dm.meta else "")]
     if dm.fr_values is not None:
