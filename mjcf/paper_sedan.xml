@@ -25,24 +25,24 @@
     <site name="road_origin" size="0.01"/>
     <light name="sun" castshadow="false" pos="0 0 20" dir="0.282216 0.188144 -0.940721" type="directional"/>
     <body name="chassis" pos="0 0 0.0559054" quat="0.999994 0 -0.00333328 0">
-      <inertial pos="2.99817 0.0207754 0.562079" quat="0.0210222 0.726727 0.0116952 0.686505" mass="748" diaginertia="1168.45 1071.42 354.661"/>
+      <inertial pos="3.01401 0.0207754 0.557299" quat="0.022045 0.723737 0.0117626 0.689623" mass="748" diaginertia="1124.03 1033.42 352.655"/>
       <joint name="chassis_free" type="free"/>
       <geom name="body_shell" pos="-2.57572e-14 0 -3.77476e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.75 0.12 0.1 0.2" mesh="body_shell"/>
       <site name="chassis_cg" size="0.02" pos="2.856 0 0.48"/>
       <camera name="side" quat="0.760783 0.649007 0 0" pos="2.856 -4.7 1.08" mode="trackcom"/>
       <camera name="three_quarter" quat="0.752473 0.536039 -0.222035 -0.311684" pos="-1.644 -4.5 2.68" mode="trackcom"/>
-      <body name="lump_front_left_mount" pos="1.87875 -0.41125 0.3365">
+      <body name="lump_front_left_mount" pos="1.724 -0.452 0.406">
         <inertial pos="0 0 0" mass="45" diaginertia="0.001 0.001 0.001"/>
         <joint name="flex_front_left_mount" type="slide"/>
         <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
-        <site name="tie_rod_inner_fl" size="0.008" pos="0.03625 0.08125 -0.0725"/>
-        <body name="strut_rod_fl" pos="-0.12275 -0.17075 0.4505">
+        <site name="tie_rod_inner_fl" size="0.008" pos="0.191 0.122 -0.142"/>
+        <body name="strut_rod_fl" pos="0.032 -0.13 0.381">
           <inertial pos="-0.00904056 -0.0129151 -0.149169" mass="1.6" diaginertia="0.01 0.01 0.002"/>
           <joint name="strut_top_fl" type="ball"/>
           <geom size="0.012 0.125" pos="-0.0075338 -0.0107626 -0.124308" quat="0.998614 -0.04311 0.030177 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.8 0.8 0.85 1"/>
           <body name="carrier_fl" pos="-0.032 -0.19 -0.531">
             <inertial pos="0 0 0" mass="14.4" diaginertia="0.12 0.12 0.06"/>
-            <joint name="strut_fl" type="slide" stiffness="28000" springref="-0.135485" damping="2800" pos="0.004 0.15 0.069" axis="0.0602704 0.0861006 0.994462"/>
+            <joint name="strut_fl" type="slide" stiffness="28000" springref="-0.135641" damping="2800" pos="0.004 0.15 0.069" axis="0.0602704 0.0861006 0.994462"/>
             <geom size="0.025 0.15" pos="0.0130406 0.162915 0.218169" quat="0.0526225 0.818097 -0.572668 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.3 0.3 0.35 1"/>
             <site name="lower_ball_joint_fl" size="0.008" pos="-0.008 0.034 -0.121"/>
             <site name="tie_rod_outer_fl" size="0.008" pos="0.131 0.069 0.009"/>
@@ -58,7 +58,7 @@
             </body>
           </body>
         </body>
-        <body name="lower_arm_fl" pos="-0.182375 0.0325347 -0.195467">
+        <body name="lower_arm_fl" pos="-0.0276246 0.0732847 -0.264967">
           <inertial pos="0.00981232 -0.179642 -0.00301653" mass="3.5" diaginertia="0.02 0.02 0.03"/>
           <joint name="lower_arm_fl" axis="0.998129 0.0540388 0.0286088"/>
           <geom size="0.012 0.18319" pos="0.0441246 -0.177785 -0.00203305" quat="0.714785 -0.693059 0.0935534 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.2 0.45 0.85 1"/>
@@ -66,17 +66,17 @@
           <site name="lower_ball_joint_arm_fl" size="0.008" pos="0.0196246 -0.359285 -0.00603305"/>
         </body>
       </body>
-      <body name="lump_rear_left_mount" pos="4.395 -0.433333 0.3935">
+      <body name="lump_rear_left_mount" pos="4.421 -0.448 0.36">
         <inertial pos="0 0 0" mass="40" diaginertia="0.001 0.001 0.001"/>
         <joint name="flex_rear_left_mount" type="slide"/>
         <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
-        <site name="tie_rod_inner_rl" size="0.008" pos="0.11 0.110333 -0.2315"/>
-        <site name="lower_lateral_inner_rl" size="0.008" pos="-0.079 0.0543333 -0.1955"/>
-        <site name="lower_trailing_inner_rl" size="0.008" pos="-0.24 0.238333 -0.2075"/>
-        <site name="upper_lateral_inner_rl" size="0.008" pos="0.229 -0.108667 0.2415"/>
-        <site name="upper_trailing_inner_rl" size="0.008" pos="-0.045 -0.127667 0.2265"/>
-        <site name="spring_upper_rl" size="0.008" pos="0.025 -0.166667 0.1665"/>
-        <body name="carrier_rl" pos="0.026 -0.334667 -0.1835">
+        <site name="tie_rod_inner_rl" size="0.008" pos="0.084 0.125 -0.198"/>
+        <site name="lower_lateral_inner_rl" size="0.008" pos="-0.105 0.069 -0.162"/>
+        <site name="lower_trailing_inner_rl" size="0.008" pos="-0.266 0.253 -0.174"/>
+        <site name="upper_lateral_inner_rl" size="0.008" pos="0.203 -0.094 0.275"/>
+        <site name="upper_trailing_inner_rl" size="0.008" pos="-0.071 -0.113 0.26"/>
+        <site name="spring_upper_rl" size="0.008" pos="-0.001 -0.152 0.2"/>
+        <body name="carrier_rl" pos="0 -0.32 -0.15">
           <inertial pos="0 0 0" mass="13" diaginertia="0.1 0.1 0.05"/>
           <joint name="carrier_x_rl" type="slide" axis="1 0 0"/>
           <joint name="carrier_y_rl" type="slide" axis="0 1 0"/>
@@ -110,18 +110,18 @@
         <joint name="flex_rear_left_end" type="slide"/>
         <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
       </body>
-      <body name="lump_front_right_mount" pos="1.87875 0.41125 0.3365">
+      <body name="lump_front_right_mount" pos="1.724 0.452 0.406">
         <inertial pos="0 0 0" mass="45" diaginertia="0.001 0.001 0.001"/>
         <joint name="flex_front_right_mount" type="slide"/>
         <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
-        <site name="tie_rod_inner_fr" size="0.008" pos="0.03625 -0.08125 -0.0725"/>
-        <body name="strut_rod_fr" pos="-0.12275 0.17075 0.4505">
+        <site name="tie_rod_inner_fr" size="0.008" pos="0.191 -0.122 -0.142"/>
+        <body name="strut_rod_fr" pos="0.032 0.13 0.381">
           <inertial pos="-0.00904056 0.0129151 -0.149169" mass="1.6" diaginertia="0.01 0.01 0.002"/>
           <joint name="strut_top_fr" type="ball"/>
           <geom size="0.012 0.125" pos="-0.0075338 0.0107626 -0.124308" quat="0.998614 0.04311 0.030177 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.8 0.8 0.85 1"/>
           <body name="carrier_fr" pos="-0.032 0.19 -0.531">
             <inertial pos="0 0 0" mass="14.4" diaginertia="0.12 0.12 0.06"/>
-            <joint name="strut_fr" type="slide" stiffness="28000" springref="-0.135537" damping="2800" pos="0.004 -0.15 0.069" axis="0.0602704 -0.0861006 0.994462"/>
+            <joint name="strut_fr" type="slide" stiffness="28000" springref="-0.135676" damping="2800" pos="0.004 -0.15 0.069" axis="0.0602704 -0.0861006 0.994462"/>
             <geom size="0.025 0.15" pos="0.0130406 -0.162915 0.218169" quat="0.0526225 -0.818097 -0.572668 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.3 0.3 0.35 1"/>
             <site name="lower_ball_joint_fr" size="0.008" pos="-0.008 -0.034 -0.121"/>
             <site name="tie_rod_outer_fr" size="0.008" pos="0.131 -0.069 0.009"/>
@@ -137,7 +137,7 @@
             </body>
           </body>
         </body>
-        <body name="lower_arm_fr" pos="-0.182375 -0.0325347 -0.195467">
+        <body name="lower_arm_fr" pos="-0.0276246 -0.0732847 -0.264967">
           <inertial pos="0.00981232 0.179642 -0.00301653" mass="3.5" diaginertia="0.02 0.02 0.03"/>
           <joint name="lower_arm_fr" axis="0.998129 -0.0540388 0.0286088"/>
           <geom size="0.012 0.18319" pos="0.0441246 0.177785 -0.00203305" quat="0.714785 0.693059 0.0935534 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.2 0.45 0.85 1"/>
@@ -145,17 +145,17 @@
           <site name="lower_ball_joint_arm_fr" size="0.008" pos="0.0196246 0.359285 -0.00603305"/>
         </body>
       </body>
-      <body name="lump_rear_right_mount" pos="4.395 0.433333 0.3935">
+      <body name="lump_rear_right_mount" pos="4.421 0.448 0.36">
         <inertial pos="0 0 0" mass="40" diaginertia="0.001 0.001 0.001"/>
         <joint name="flex_rear_right_mount" type="slide"/>
         <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
-        <site name="tie_rod_inner_rr" size="0.008" pos="0.11 -0.110333 -0.2315"/>
-        <site name="lower_lateral_inner_rr" size="0.008" pos="-0.079 -0.0543333 -0.1955"/>
-        <site name="lower_trailing_inner_rr" size="0.008" pos="-0.24 -0.238333 -0.2075"/>
-        <site name="upper_lateral_inner_rr" size="0.008" pos="0.229 0.108667 0.2415"/>
-        <site name="upper_trailing_inner_rr" size="0.008" pos="-0.045 0.127667 0.2265"/>
-        <site name="spring_upper_rr" size="0.008" pos="0.025 0.166667 0.1665"/>
-        <body name="carrier_rr" pos="0.026 0.334667 -0.1835">
+        <site name="tie_rod_inner_rr" size="0.008" pos="0.084 -0.125 -0.198"/>
+        <site name="lower_lateral_inner_rr" size="0.008" pos="-0.105 -0.069 -0.162"/>
+        <site name="lower_trailing_inner_rr" size="0.008" pos="-0.266 -0.253 -0.174"/>
+        <site name="upper_lateral_inner_rr" size="0.008" pos="0.203 0.094 0.275"/>
+        <site name="upper_trailing_inner_rr" size="0.008" pos="-0.071 0.113 0.26"/>
+        <site name="spring_upper_rr" size="0.008" pos="-0.001 0.152 0.2"/>
+        <body name="carrier_rr" pos="0 0.32 -0.15">
           <inertial pos="0 0 0" mass="13" diaginertia="0.1 0.1 0.05"/>
           <joint name="carrier_x_rr" type="slide" axis="1 0 0"/>
           <joint name="carrier_y_rr" type="slide" axis="0 1 0"/>
@@ -234,265 +234,265 @@
 
   <tendon>
     <fixed name="body_mode_1" stiffness="19281.7" damping="5.55434" springlength="0">
-      <joint joint="flex_front_left_mount" coef="1.72779"/>
-      <joint joint="flex_rear_left_mount" coef="-1.8463"/>
-      <joint joint="flex_front_left_end" coef="1.73837"/>
-      <joint joint="flex_rear_left_end" coef="-1.84939"/>
-      <joint joint="flex_front_right_mount" coef="-1.81664"/>
-      <joint joint="flex_rear_right_mount" coef="1.81884"/>
-      <joint joint="flex_front_right_end" coef="-1.7861"/>
-      <joint joint="flex_rear_right_end" coef="1.8436"/>
-      <joint joint="flex_engine" coef="-0.149118"/>
-      <joint joint="flex_driver" coef="0.18466"/>
-      <joint joint="flex_passenger" coef="-0.222232"/>
-      <joint joint="flex_vip" coef="0.450148"/>
-      <joint joint="flex_rear_left_seat" coef="-0.476205"/>
-      <joint joint="flex_floor" coef="0.66217"/>
-      <joint joint="flex_steering" coef="0.247245"/>
+      <joint joint="flex_front_left_mount" coef="2.04244"/>
+      <joint joint="flex_rear_left_mount" coef="-1.87479"/>
+      <joint joint="flex_front_left_end" coef="1.65306"/>
+      <joint joint="flex_rear_left_end" coef="-1.77732"/>
+      <joint joint="flex_front_right_mount" coef="-2.1308"/>
+      <joint joint="flex_rear_right_mount" coef="1.84904"/>
+      <joint joint="flex_front_right_end" coef="-1.69869"/>
+      <joint joint="flex_rear_right_end" coef="1.77179"/>
+      <joint joint="flex_engine" coef="-0.142577"/>
+      <joint joint="flex_driver" coef="0.168944"/>
+      <joint joint="flex_passenger" coef="-0.204867"/>
+      <joint joint="flex_vip" coef="0.438019"/>
+      <joint joint="flex_rear_left_seat" coef="-0.462933"/>
+      <joint joint="flex_floor" coef="0.623984"/>
+      <joint joint="flex_steering" coef="0.232743"/>
     </fixed>
     <fixed name="body_mode_2" stiffness="22815.4" damping="6.04191" springlength="0">
-      <joint joint="flex_front_left_mount" coef="0.174241"/>
-      <joint joint="flex_rear_left_mount" coef="0.618914"/>
-      <joint joint="flex_front_left_end" coef="1.65052"/>
-      <joint joint="flex_rear_left_end" coef="1.93817"/>
-      <joint joint="flex_front_right_mount" coef="0.085892"/>
-      <joint joint="flex_rear_right_mount" coef="0.684519"/>
-      <joint joint="flex_front_right_end" coef="1.5679"/>
-      <joint joint="flex_rear_right_end" coef="2.00884"/>
-      <joint joint="flex_engine" coef="3.86377"/>
-      <joint joint="flex_driver" coef="-0.922608"/>
-      <joint joint="flex_passenger" coef="-0.937782"/>
-      <joint joint="flex_vip" coef="-0.647862"/>
-      <joint joint="flex_rear_left_seat" coef="-0.661005"/>
-      <joint joint="flex_floor" coef="-0.638336"/>
-      <joint joint="flex_steering" coef="-0.282356"/>
+      <joint joint="flex_front_left_mount" coef="0.634474"/>
+      <joint joint="flex_rear_left_mount" coef="0.693182"/>
+      <joint joint="flex_front_left_end" coef="1.59136"/>
+      <joint joint="flex_rear_left_end" coef="1.92449"/>
+      <joint joint="flex_front_right_mount" coef="0.532212"/>
+      <joint joint="flex_rear_right_mount" coef="0.759243"/>
+      <joint joint="flex_front_right_end" coef="1.51295"/>
+      <joint joint="flex_rear_right_end" coef="1.9917"/>
+      <joint joint="flex_engine" coef="3.58532"/>
+      <joint joint="flex_driver" coef="-0.937723"/>
+      <joint joint="flex_passenger" coef="-0.95207"/>
+      <joint joint="flex_vip" coef="-0.653369"/>
+      <joint joint="flex_rear_left_seat" coef="-0.66592"/>
+      <joint joint="flex_floor" coef="-0.670394"/>
+      <joint joint="flex_steering" coef="-0.294531"/>
     </fixed>
     <fixed name="body_mode_3" stiffness="30686.4" damping="7.00701" springlength="0">
-      <joint joint="flex_front_left_mount" coef="2.33096"/>
-      <joint joint="flex_rear_left_mount" coef="0.00806572"/>
-      <joint joint="flex_front_left_end" coef="-1.60581"/>
-      <joint joint="flex_rear_left_end" coef="0.12623"/>
-      <joint joint="flex_front_right_mount" coef="-2.60723"/>
-      <joint joint="flex_rear_right_mount" coef="-0.00888499"/>
-      <joint joint="flex_front_right_end" coef="1.67087"/>
-      <joint joint="flex_rear_right_end" coef="0.128082"/>
-      <joint joint="flex_engine" coef="-0.22607"/>
-      <joint joint="flex_driver" coef="1.60174"/>
-      <joint joint="flex_passenger" coef="-1.85521"/>
-      <joint joint="flex_vip" coef="0.000195594"/>
-      <joint joint="flex_rear_left_seat" coef="-0.177338"/>
-      <joint joint="flex_floor" coef="2.01595"/>
-      <joint joint="flex_steering" coef="0.819004"/>
+      <joint joint="flex_front_left_mount" coef="1.96281"/>
+      <joint joint="flex_rear_left_mount" coef="0.0168067"/>
+      <joint joint="flex_front_left_end" coef="-1.68353"/>
+      <joint joint="flex_rear_left_end" coef="0.138865"/>
+      <joint joint="flex_front_right_mount" coef="-2.19647"/>
+      <joint joint="flex_rear_right_mount" coef="0.000139202"/>
+      <joint joint="flex_front_right_end" coef="1.75465"/>
+      <joint joint="flex_rear_right_end" coef="0.140931"/>
+      <joint joint="flex_engine" coef="-0.246536"/>
+      <joint joint="flex_driver" coef="1.69109"/>
+      <joint joint="flex_passenger" coef="-1.96737"/>
+      <joint joint="flex_vip" coef="-0.00394004"/>
+      <joint joint="flex_rear_left_seat" coef="-0.18839"/>
+      <joint joint="flex_floor" coef="2.12969"/>
+      <joint joint="flex_steering" coef="0.865117"/>
     </fixed>
     <fixed name="body_mode_4" stiffness="49528.7" damping="8.90202" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-1.69705"/>
-      <joint joint="flex_rear_left_mount" coef="-0.221971"/>
-      <joint joint="flex_front_left_end" coef="0.889313"/>
-      <joint joint="flex_rear_left_end" coef="0.0521561"/>
-      <joint joint="flex_front_right_mount" coef="1.63242"/>
-      <joint joint="flex_rear_right_mount" coef="0.220506"/>
-      <joint joint="flex_front_right_end" coef="-0.876726"/>
-      <joint joint="flex_rear_right_end" coef="0.00378801"/>
-      <joint joint="flex_engine" coef="-0.0558026"/>
-      <joint joint="flex_driver" coef="2.0206"/>
-      <joint joint="flex_passenger" coef="-2.07824"/>
-      <joint joint="flex_vip" coef="-2.33731"/>
-      <joint joint="flex_rear_left_seat" coef="2.29698"/>
-      <joint joint="flex_floor" coef="0.346507"/>
-      <joint joint="flex_steering" coef="0.22167"/>
+      <joint joint="flex_front_left_mount" coef="-1.81485"/>
+      <joint joint="flex_rear_left_mount" coef="-0.194674"/>
+      <joint joint="flex_front_left_end" coef="1.09793"/>
+      <joint joint="flex_rear_left_end" coef="0.060207"/>
+      <joint joint="flex_front_right_mount" coef="1.75142"/>
+      <joint joint="flex_rear_right_mount" coef="0.197891"/>
+      <joint joint="flex_front_right_end" coef="-1.08126"/>
+      <joint joint="flex_rear_right_end" coef="0.0115387"/>
+      <joint joint="flex_engine" coef="-0.0687133"/>
+      <joint joint="flex_driver" coef="1.98207"/>
+      <joint joint="flex_passenger" coef="-2.05461"/>
+      <joint joint="flex_vip" coef="-2.19742"/>
+      <joint joint="flex_rear_left_seat" coef="2.14687"/>
+      <joint joint="flex_floor" coef="0.45438"/>
+      <joint joint="flex_steering" coef="0.258843"/>
     </fixed>
     <fixed name="body_mode_5" stiffness="70638.3" damping="10.6311" springlength="0">
-      <joint joint="flex_front_left_mount" coef="2.50123"/>
-      <joint joint="flex_rear_left_mount" coef="-0.235522"/>
-      <joint joint="flex_front_left_end" coef="-0.347849"/>
-      <joint joint="flex_rear_left_end" coef="-0.0416346"/>
-      <joint joint="flex_front_right_mount" coef="-2.3611"/>
-      <joint joint="flex_rear_right_mount" coef="0.234355"/>
-      <joint joint="flex_front_right_end" coef="0.310284"/>
-      <joint joint="flex_rear_right_end" coef="-0.0929979"/>
-      <joint joint="flex_engine" coef="0.109577"/>
-      <joint joint="flex_driver" coef="-1.39323"/>
-      <joint joint="flex_passenger" coef="1.52475"/>
-      <joint joint="flex_vip" coef="-2.41464"/>
-      <joint joint="flex_rear_left_seat" coef="2.50662"/>
-      <joint joint="flex_floor" coef="-1.05298"/>
-      <joint joint="flex_steering" coef="-0.508313"/>
+      <joint joint="flex_front_left_mount" coef="2.42804"/>
+      <joint joint="flex_rear_left_mount" coef="-0.237659"/>
+      <joint joint="flex_front_left_end" coef="-0.555267"/>
+      <joint joint="flex_rear_left_end" coef="-0.0516249"/>
+      <joint joint="flex_front_right_mount" coef="-2.29993"/>
+      <joint joint="flex_rear_right_mount" coef="0.226343"/>
+      <joint joint="flex_front_right_end" coef="0.511407"/>
+      <joint joint="flex_rear_right_end" coef="-0.10915"/>
+      <joint joint="flex_engine" coef="0.131855"/>
+      <joint joint="flex_driver" coef="-1.05821"/>
+      <joint joint="flex_passenger" coef="1.2143"/>
+      <joint joint="flex_vip" coef="-2.51307"/>
+      <joint joint="flex_rear_left_seat" coef="2.62178"/>
+      <joint joint="flex_floor" coef="-1.24065"/>
+      <joint joint="flex_steering" coef="-0.551192"/>
     </fixed>
     <fixed name="body_mode_6" stiffness="90579.7" damping="12.0386" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-1.43012"/>
-      <joint joint="flex_rear_left_mount" coef="0.056194"/>
-      <joint joint="flex_front_left_end" coef="-1.57655"/>
-      <joint joint="flex_rear_left_end" coef="-2.37265"/>
-      <joint joint="flex_front_right_mount" coef="1.51245"/>
-      <joint joint="flex_rear_right_mount" coef="-0.0534089"/>
-      <joint joint="flex_front_right_end" coef="1.56371"/>
-      <joint joint="flex_rear_right_end" coef="2.30518"/>
-      <joint joint="flex_engine" coef="0.0746659"/>
-      <joint joint="flex_driver" coef="-0.0301032"/>
-      <joint joint="flex_passenger" coef="0.101438"/>
-      <joint joint="flex_vip" coef="-0.500713"/>
-      <joint joint="flex_rear_left_seat" coef="0.550532"/>
-      <joint joint="flex_floor" coef="-0.476991"/>
-      <joint joint="flex_steering" coef="-0.173009"/>
+      <joint joint="flex_front_left_mount" coef="-1.64489"/>
+      <joint joint="flex_rear_left_mount" coef="-0.103044"/>
+      <joint joint="flex_front_left_end" coef="-1.43006"/>
+      <joint joint="flex_rear_left_end" coef="-2.39305"/>
+      <joint joint="flex_front_right_mount" coef="1.70781"/>
+      <joint joint="flex_rear_right_mount" coef="0.101748"/>
+      <joint joint="flex_front_right_end" coef="1.41839"/>
+      <joint joint="flex_rear_right_end" coef="2.32915"/>
+      <joint joint="flex_engine" coef="0.0714814"/>
+      <joint joint="flex_driver" coef="-0.00812639"/>
+      <joint joint="flex_passenger" coef="0.0754398"/>
+      <joint joint="flex_vip" coef="-0.476331"/>
+      <joint joint="flex_rear_left_seat" coef="0.523169"/>
+      <joint joint="flex_floor" coef="-0.415959"/>
+      <joint joint="flex_steering" coef="-0.149991"/>
     </fixed>
     <fixed name="body_mode_7" stiffness="127008" damping="14.2553" springlength="0">
-      <joint joint="flex_front_left_mount" coef="0.665681"/>
-      <joint joint="flex_rear_left_mount" coef="3.9817"/>
-      <joint joint="flex_front_left_end" coef="0.763273"/>
-      <joint joint="flex_rear_left_end" coef="-0.905055"/>
-      <joint joint="flex_front_right_mount" coef="-0.707561"/>
-      <joint joint="flex_rear_right_mount" coef="-3.98378"/>
-      <joint joint="flex_front_right_end" coef="-0.758405"/>
-      <joint joint="flex_rear_right_end" coef="0.937255"/>
-      <joint joint="flex_engine" coef="-0.0398315"/>
-      <joint joint="flex_driver" coef="-0.0139568"/>
-      <joint joint="flex_passenger" coef="-0.0212664"/>
-      <joint joint="flex_vip" coef="0.0142445"/>
-      <joint joint="flex_rear_left_seat" coef="-0.0388387"/>
-      <joint joint="flex_floor" coef="0.206564"/>
-      <joint joint="flex_steering" coef="0.0736196"/>
+      <joint joint="flex_front_left_mount" coef="0.748503"/>
+      <joint joint="flex_rear_left_mount" coef="3.96371"/>
+      <joint joint="flex_front_left_end" coef="0.670982"/>
+      <joint joint="flex_rear_left_end" coef="-0.987514"/>
+      <joint joint="flex_front_right_mount" coef="-0.780131"/>
+      <joint joint="flex_rear_right_mount" coef="-3.96378"/>
+      <joint joint="flex_front_right_end" coef="-0.666738"/>
+      <joint joint="flex_rear_right_end" coef="1.01714"/>
+      <joint joint="flex_engine" coef="-0.0370336"/>
+      <joint joint="flex_driver" coef="-0.024246"/>
+      <joint joint="flex_passenger" coef="-0.00805946"/>
+      <joint joint="flex_vip" coef="0.0101346"/>
+      <joint joint="flex_rear_left_seat" coef="-0.0326109"/>
+      <joint joint="flex_floor" coef="0.171195"/>
+      <joint joint="flex_steering" coef="0.0603993"/>
     </fixed>
     <fixed name="body_mode_8" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="4.64935"/>
-      <joint joint="flex_rear_left_mount" coef="-0.0128784"/>
-      <joint joint="flex_front_left_end" coef="-0.402357"/>
-      <joint joint="flex_rear_left_end" coef="-0.0370096"/>
-      <joint joint="flex_front_right_mount" coef="4.02705"/>
-      <joint joint="flex_rear_right_mount" coef="-0.0467622"/>
-      <joint joint="flex_front_right_end" coef="-0.352545"/>
-      <joint joint="flex_rear_right_end" coef="-0.0333057"/>
-      <joint joint="flex_engine" coef="-1.93411"/>
-      <joint joint="flex_driver" coef="0.365237"/>
-      <joint joint="flex_passenger" coef="-0.610596"/>
-      <joint joint="flex_vip" coef="0.139282"/>
-      <joint joint="flex_rear_left_seat" coef="-0.215601"/>
-      <joint joint="flex_floor" coef="-1.12011"/>
-      <joint joint="flex_steering" coef="-0.360022"/>
+      <joint joint="flex_front_left_mount" coef="4.50771"/>
+      <joint joint="flex_rear_left_mount" coef="-0.0394966"/>
+      <joint joint="flex_front_left_end" coef="-0.599706"/>
+      <joint joint="flex_rear_left_end" coef="-0.187924"/>
+      <joint joint="flex_front_right_mount" coef="4.10885"/>
+      <joint joint="flex_rear_right_mount" coef="-0.0702346"/>
+      <joint joint="flex_front_right_end" coef="-0.536867"/>
+      <joint joint="flex_rear_right_end" coef="-0.184113"/>
+      <joint joint="flex_engine" coef="-2.50514"/>
+      <joint joint="flex_driver" coef="0.392502"/>
+      <joint joint="flex_passenger" coef="-0.479066"/>
+      <joint joint="flex_vip" coef="0.205645"/>
+      <joint joint="flex_rear_left_seat" coef="-0.134515"/>
+      <joint joint="flex_floor" coef="-0.884232"/>
+      <joint joint="flex_steering" coef="-0.276772"/>
     </fixed>
     <fixed name="body_mode_9" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-4.75807e-17"/>
-      <joint joint="flex_rear_left_mount" coef="4.05384"/>
-      <joint joint="flex_front_left_end" coef="-0.145777"/>
-      <joint joint="flex_rear_left_end" coef="-0.82653"/>
-      <joint joint="flex_front_right_mount" coef="-0.033456"/>
-      <joint joint="flex_rear_right_mount" coef="4.052"/>
-      <joint joint="flex_front_right_end" coef="-0.143089"/>
-      <joint joint="flex_rear_right_end" coef="-0.82633"/>
-      <joint joint="flex_engine" coef="-0.338584"/>
-      <joint joint="flex_driver" coef="-0.00322247"/>
-      <joint joint="flex_passenger" coef="-0.0562169"/>
-      <joint joint="flex_vip" coef="-0.235984"/>
-      <joint joint="flex_rear_left_seat" coef="-0.255194"/>
-      <joint joint="flex_floor" coef="-0.0570913"/>
-      <joint joint="flex_steering" coef="-0.0229525"/>
+      <joint joint="flex_front_left_mount" coef="2.43102e-17"/>
+      <joint joint="flex_rear_left_mount" coef="4.03285"/>
+      <joint joint="flex_front_left_end" coef="-0.166635"/>
+      <joint joint="flex_rear_left_end" coef="-0.873084"/>
+      <joint joint="flex_front_right_mount" coef="-0.0257512"/>
+      <joint joint="flex_rear_right_mount" coef="4.03085"/>
+      <joint joint="flex_front_right_end" coef="-0.162571"/>
+      <joint joint="flex_rear_right_end" coef="-0.872837"/>
+      <joint joint="flex_engine" coef="-0.355229"/>
+      <joint joint="flex_driver" coef="0.0192634"/>
+      <joint joint="flex_passenger" coef="-0.0373783"/>
+      <joint joint="flex_vip" coef="-0.22449"/>
+      <joint joint="flex_rear_left_seat" coef="-0.246542"/>
+      <joint joint="flex_floor" coef="-0.0549071"/>
+      <joint joint="flex_steering" coef="-0.020378"/>
     </fixed>
     <fixed name="body_mode_10" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-1.38061e-16"/>
-      <joint joint="flex_rear_left_mount" coef="1.42085e-16"/>
-      <joint joint="flex_front_left_end" coef="2.50911"/>
-      <joint joint="flex_rear_left_end" coef="-1.10945"/>
-      <joint joint="flex_front_right_mount" coef="0.024716"/>
-      <joint joint="flex_rear_right_mount" coef="0.00142863"/>
-      <joint joint="flex_front_right_end" coef="2.50706"/>
-      <joint joint="flex_rear_right_end" coef="-1.1096"/>
-      <joint joint="flex_engine" coef="-4.96533"/>
-      <joint joint="flex_driver" coef="0.382718"/>
-      <joint joint="flex_passenger" coef="0.425026"/>
-      <joint joint="flex_vip" coef="0.382055"/>
-      <joint joint="flex_rear_left_seat" coef="0.397017"/>
-      <joint joint="flex_floor" coef="0.0236383"/>
-      <joint joint="flex_steering" coef="0.0382844"/>
+      <joint joint="flex_front_left_mount" coef="-7.57937e-17"/>
+      <joint joint="flex_rear_left_mount" coef="1.21524e-16"/>
+      <joint joint="flex_front_left_end" coef="2.50754"/>
+      <joint joint="flex_rear_left_end" coef="-1.10052"/>
+      <joint joint="flex_front_right_mount" coef="0.0356599"/>
+      <joint joint="flex_rear_right_mount" coef="0.00282541"/>
+      <joint joint="flex_front_right_end" coef="2.50186"/>
+      <joint joint="flex_rear_right_end" coef="-1.10087"/>
+      <joint joint="flex_engine" coef="-5.00751"/>
+      <joint joint="flex_driver" coef="0.358038"/>
+      <joint joint="flex_passenger" coef="0.439471"/>
+      <joint joint="flex_vip" coef="0.373133"/>
+      <joint joint="flex_rear_left_seat" coef="0.404401"/>
+      <joint joint="flex_floor" coef="0.0584355"/>
+      <joint joint="flex_steering" coef="0.0484671"/>
     </fixed>
     <fixed name="body_mode_11" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-6.95473e-17"/>
-      <joint joint="flex_rear_left_mount" coef="1.99841e-16"/>
-      <joint joint="flex_front_left_end" coef="-2.04431e-17"/>
-      <joint joint="flex_rear_left_end" coef="1.66904"/>
-      <joint joint="flex_front_right_mount" coef="0.289831"/>
-      <joint joint="flex_rear_right_mount" coef="0.0159867"/>
-      <joint joint="flex_front_right_end" coef="-0.0233567"/>
-      <joint joint="flex_rear_right_end" coef="1.66729"/>
-      <joint joint="flex_engine" coef="-6.87826"/>
-      <joint joint="flex_driver" coef="0.917405"/>
-      <joint joint="flex_passenger" coef="1.3807"/>
-      <joint joint="flex_vip" coef="0.308789"/>
-      <joint joint="flex_rear_left_seat" coef="0.476226"/>
-      <joint joint="flex_floor" coef="0.469908"/>
-      <joint joint="flex_steering" coef="0.22723"/>
+      <joint joint="flex_front_left_mount" coef="-3.62798e-16"/>
+      <joint joint="flex_rear_left_mount" coef="-2.10856e-16"/>
+      <joint joint="flex_front_left_end" coef="1.62698e-16"/>
+      <joint joint="flex_rear_left_end" coef="1.65773"/>
+      <joint joint="flex_front_right_mount" coef="0.210038"/>
+      <joint joint="flex_rear_right_mount" coef="0.01639"/>
+      <joint joint="flex_front_right_end" coef="-0.0332556"/>
+      <joint joint="flex_rear_right_end" coef="1.6557"/>
+      <joint joint="flex_engine" coef="-6.81533"/>
+      <joint joint="flex_driver" coef="0.936824"/>
+      <joint joint="flex_passenger" coef="1.40503"/>
+      <joint joint="flex_vip" coef="0.307313"/>
+      <joint joint="flex_rear_left_seat" coef="0.488691"/>
+      <joint joint="flex_floor" coef="0.41138"/>
+      <joint joint="flex_steering" coef="0.208169"/>
     </fixed>
     <fixed name="body_mode_12" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-7.10029e-17"/>
-      <joint joint="flex_rear_left_mount" coef="6.29537e-17"/>
-      <joint joint="flex_front_left_end" coef="-9.31297e-17"/>
-      <joint joint="flex_rear_left_end" coef="2.64925e-17"/>
-      <joint joint="flex_front_right_mount" coef="2.06258"/>
-      <joint joint="flex_rear_right_mount" coef="0.112152"/>
-      <joint joint="flex_front_right_end" coef="-0.164982"/>
-      <joint joint="flex_rear_right_end" coef="-0.0122595"/>
-      <joint joint="flex_engine" coef="0.0203362"/>
-      <joint joint="flex_driver" coef="-2.05431"/>
-      <joint joint="flex_passenger" coef="1.17344"/>
-      <joint joint="flex_vip" coef="-0.827854"/>
-      <joint joint="flex_rear_left_seat" coef="0.346768"/>
-      <joint joint="flex_floor" coef="3.75094"/>
-      <joint joint="flex_steering" coef="1.14901"/>
+      <joint joint="flex_front_left_mount" coef="3.48477e-16"/>
+      <joint joint="flex_rear_left_mount" coef="-9.07576e-17"/>
+      <joint joint="flex_front_left_end" coef="7.31524e-17"/>
+      <joint joint="flex_rear_left_end" coef="3.0816e-17"/>
+      <joint joint="flex_front_right_mount" coef="1.65592"/>
+      <joint joint="flex_rear_right_mount" coef="0.127511"/>
+      <joint joint="flex_front_right_end" coef="-0.260802"/>
+      <joint joint="flex_rear_right_end" coef="-0.0158081"/>
+      <joint joint="flex_engine" coef="-0.0482392"/>
+      <joint joint="flex_driver" coef="-2.20725"/>
+      <joint joint="flex_passenger" coef="1.40652"/>
+      <joint joint="flex_vip" coef="-0.92133"/>
+      <joint joint="flex_rear_left_seat" coef="0.489758"/>
+      <joint joint="flex_floor" coef="3.69844"/>
+      <joint joint="flex_steering" coef="1.11751"/>
     </fixed>
     <fixed name="body_mode_13" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="6.36419e-17"/>
-      <joint joint="flex_rear_left_mount" coef="-4.8358e-17"/>
-      <joint joint="flex_front_left_end" coef="1.18652e-17"/>
-      <joint joint="flex_rear_left_end" coef="2.19245e-17"/>
-      <joint joint="flex_front_right_mount" coef="-2.88246e-17"/>
-      <joint joint="flex_rear_right_mount" coef="0.0104622"/>
-      <joint joint="flex_front_right_end" coef="-0.0079915"/>
-      <joint joint="flex_rear_right_end" coef="-0.00114364"/>
-      <joint joint="flex_engine" coef="0.186632"/>
-      <joint joint="flex_driver" coef="-0.277251"/>
-      <joint joint="flex_passenger" coef="0.170969"/>
-      <joint joint="flex_vip" coef="-0.0856247"/>
-      <joint joint="flex_rear_left_seat" coef="0.0239512"/>
-      <joint joint="flex_floor" coef="-2.63176"/>
-      <joint joint="flex_steering" coef="3.02776"/>
+      <joint joint="flex_front_left_mount" coef="-7.35432e-17"/>
+      <joint joint="flex_rear_left_mount" coef="2.25099e-17"/>
+      <joint joint="flex_front_left_end" coef="7.44889e-17"/>
+      <joint joint="flex_rear_left_end" coef="-2.89396e-17"/>
+      <joint joint="flex_front_right_mount" coef="1.20775e-18"/>
+      <joint joint="flex_rear_right_mount" coef="0.00986544"/>
+      <joint joint="flex_front_right_end" coef="-0.00799034"/>
+      <joint joint="flex_rear_right_end" coef="-0.00122307"/>
+      <joint joint="flex_engine" coef="0.186022"/>
+      <joint joint="flex_driver" coef="-0.277825"/>
+      <joint joint="flex_passenger" coef="0.170392"/>
+      <joint joint="flex_vip" coef="-0.0854096"/>
+      <joint joint="flex_rear_left_seat" coef="0.0237657"/>
+      <joint joint="flex_floor" coef="-2.63165"/>
+      <joint joint="flex_steering" coef="3.02778"/>
     </fixed>
     <fixed name="body_mode_14" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="3.86138e-16"/>
-      <joint joint="flex_rear_left_mount" coef="-4.04342e-17"/>
-      <joint joint="flex_front_left_end" coef="-1.34458e-16"/>
-      <joint joint="flex_rear_left_end" coef="-1.06836e-16"/>
-      <joint joint="flex_front_right_mount" coef="-1.33317e-16"/>
-      <joint joint="flex_rear_right_mount" coef="-9.14576e-17"/>
-      <joint joint="flex_front_right_end" coef="6.74455e-17"/>
-      <joint joint="flex_rear_right_end" coef="-8.12019e-17"/>
-      <joint joint="flex_engine" coef="4.20727"/>
-      <joint joint="flex_driver" coef="2.46497"/>
-      <joint joint="flex_passenger" coef="2.46497"/>
-      <joint joint="flex_vip" coef="1.46053"/>
-      <joint joint="flex_rear_left_seat" coef="1.46053"/>
-      <joint joint="flex_floor" coef="7.2902e-14"/>
-      <joint joint="flex_steering" coef="-8.16224e-14"/>
+      <joint joint="flex_front_left_mount" coef="-3.70726e-16"/>
+      <joint joint="flex_rear_left_mount" coef="-1.24642e-16"/>
+      <joint joint="flex_front_left_end" coef="7.15905e-17"/>
+      <joint joint="flex_rear_left_end" coef="-1.00517e-16"/>
+      <joint joint="flex_front_right_mount" coef="3.65855e-16"/>
+      <joint joint="flex_rear_right_mount" coef="-1.61513e-16"/>
+      <joint joint="flex_front_right_end" coef="-3.2206e-16"/>
+      <joint joint="flex_rear_right_end" coef="3.68185e-17"/>
+      <joint joint="flex_engine" coef="4.20168"/>
+      <joint joint="flex_driver" coef="2.45888"/>
+      <joint joint="flex_passenger" coef="2.45888"/>
+      <joint joint="flex_vip" coef="1.46316"/>
+      <joint joint="flex_rear_left_seat" coef="1.46316"/>
+      <joint joint="flex_floor" coef="4.94928e-15"/>
+      <joint joint="flex_steering" coef="-5.49976e-15"/>
     </fixed>
     <fixed name="body_mode_15" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-1.1064e-16"/>
-      <joint joint="flex_rear_left_mount" coef="-9.6967e-17"/>
-      <joint joint="flex_front_left_end" coef="5.43397e-17"/>
-      <joint joint="flex_rear_left_end" coef="6.28142e-17"/>
-      <joint joint="flex_front_right_mount" coef="6.08496e-16"/>
-      <joint joint="flex_rear_right_mount" coef="-6.67254e-18"/>
-      <joint joint="flex_front_right_end" coef="-2.0485e-16"/>
-      <joint joint="flex_rear_right_end" coef="1.3668e-16"/>
-      <joint joint="flex_engine" coef="5.74583e-17"/>
-      <joint joint="flex_driver" coef="1.83032"/>
-      <joint joint="flex_passenger" coef="1.83032"/>
-      <joint joint="flex_vip" coef="-2.96479"/>
-      <joint joint="flex_rear_left_seat" coef="-2.96479"/>
-      <joint joint="flex_floor" coef="4.43951e-15"/>
-      <joint joint="flex_steering" coef="-6.30211e-15"/>
+      <joint joint="flex_front_left_mount" coef="1.18239e-16"/>
+      <joint joint="flex_rear_left_mount" coef="4.13952e-17"/>
+      <joint joint="flex_front_left_end" coef="-5.92276e-17"/>
+      <joint joint="flex_rear_left_end" coef="-3.50332e-17"/>
+      <joint joint="flex_front_right_mount" coef="-2.00726e-16"/>
+      <joint joint="flex_rear_right_mount" coef="2.24608e-17"/>
+      <joint joint="flex_front_right_end" coef="-5.37259e-18"/>
+      <joint joint="flex_rear_right_end" coef="-1.51224e-16"/>
+      <joint joint="flex_engine" coef="2.96794e-16"/>
+      <joint joint="flex_driver" coef="1.82987"/>
+      <joint joint="flex_passenger" coef="1.82987"/>
+      <joint joint="flex_vip" coef="-2.96407"/>
+      <joint joint="flex_rear_left_seat" coef="-2.96407"/>
+      <joint joint="flex_floor" coef="-1.87361e-14"/>
+      <joint joint="flex_steering" coef="1.98222e-14"/>
     </fixed>
-    <spatial name="tie_rod_fl" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.412915">
+    <spatial name="tie_rod_fl" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.41298">
       <site site="tie_rod_inner_fl"/>
       <site site="tie_rod_outer_fl"/>
     </spatial>
-    <spatial name="tie_rod_fr" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.412937">
+    <spatial name="tie_rod_fr" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.412994">
       <site site="tie_rod_inner_fr"/>
       <site site="tie_rod_outer_fr"/>
     </spatial>
@@ -516,7 +516,7 @@
       <site site="upper_trailing_inner_rl"/>
       <site site="upper_trailing_outer_rl"/>
     </spatial>
-    <spatial name="spring_rl" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516316">
+    <spatial name="spring_rl" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516424">
       <site site="spring_lower_rl"/>
       <site site="spring_upper_rl"/>
     </spatial>
@@ -540,7 +540,7 @@
       <site site="upper_trailing_inner_rr"/>
       <site site="upper_trailing_outer_rr"/>
     </spatial>
-    <spatial name="spring_rr" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516356">
+    <spatial name="spring_rr" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.51645">
       <site site="spring_lower_rr"/>
       <site site="spring_upper_rr"/>
     </spatial>
@@ -637,6 +637,6 @@
   </sensor>
 
   <keyframe>
-    <key name="settled" qpos="0.000891656 -3.14466e-07 0.0500775 0.999991 -2.67346e-07 -0.00421542 1.02542e-08 0.000189847 1 -2.36488e-06 2.07754e-06 2.87798e-07 2.95338e-05 -0.00176015 -8.41717e-05 0.00026279 -5.55626e-05 5.64256e-06 -0.000251114 1 3.3399e-06 4.57175e-05 3.71691e-05 -0.00167287 0.0004168 0.000492004 0.000283251 1 -4.3584e-06 -3.81443e-06 4.37972e-07 -5.46009e-05 0.00177193 -0.000155596 0.00024001 -5.17178e-05 -5.24479e-06 -0.000233719 1 -3.10994e-06 4.25568e-05 -3.45991e-05 0.00167919 0.000396153 0.000444512 0.000175021 -0.000182434 -4.01895e-05 -8.02347e-05 -5.42509e-05 -0.000112106 -0.000123878"/>
+    <key name="settled" qpos="0.000894309 -2.03735e-07 0.0500477 0.999991 -1.76397e-07 -0.00421804 6.04559e-09 0.000355495 1 8.79821e-06 -7.69601e-06 -9.12173e-07 -0.00011006 -0.00178493 0.000313651 0.000362727 -7.62947e-05 7.80601e-06 -0.000344955 1 4.57083e-06 6.27557e-05 5.10227e-05 -0.00164403 0.000746825 0.000851313 0.00041921 1 -1.33958e-05 -1.17078e-05 1.39903e-06 -0.000167408 0.00179295 -0.000477093 0.000345897 -7.34068e-05 -7.50278e-06 -0.00033188 1 -4.40027e-06 6.0383e-05 -4.90934e-05 0.00164877 0.000727352 0.000817573 0.00031937 -0.000255416 -0.000143422 -0.000133416 -0.00011301 -0.000130568 -0.000149763"/>
   </keyframe>
 </mujoco>

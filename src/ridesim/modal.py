@@ -21,8 +21,8 @@ from ridesim.vehicle import Vehicle
 FD_STEP_M = 1e-6
 
 
-REAR_SHARE_MIN = 0.55  # a torsion mode is "rear" when this share of its kinetic energy is behind
-REAR_XI = 0.3  # ... the lumps past this point (xi: -1 front axle, +1 rear axle)
+REAR_SHARE_MIN = 0.5  # a torsion mode is "rear" when this share of its kinetic energy is behind
+REAR_XI = 0.6  # ... the lumps past this point (xi: -1 front axle, +1 rear axle): rear mounts and end
 
 
 @dataclass(frozen=True)

@@ -31,6 +31,8 @@ TABLE14 = (
     (7, "rear torsion", 56.72, 63.66),
 )
 STIFF_MODE_HZ = 110.0  # where the lumps' remaining (untargeted) modes are placed
+MOUNT_INBOARD_MM = 320.0  # suspension-mount lumps: inboard of the wheel centre ...
+MOUNT_ABOVE_MM = 150.0  # ... and above it (about the centroid of the paper car's mounts)
 
 
 @dataclass(frozen=True)
@@ -45,15 +47,18 @@ class Lump:
 def layout(vehicle) -> list[Lump]:
     """Lumps for a vehicle. Masses are our assumption (about 40 % of the sprung mass).
 
-    Suspension mounts sit at the centroid of each corner's body-side hardpoints; the
-    five sensor lumps at the sensor positions; the rear-left seat mirrors the VIP seat.
+    Suspension mounts sit inboard of and above each wheel centre (the body-side hardpoints
+    are sites on them); the five sensor lumps at the sensor positions; the rear-left seat
+    mirrors the VIP seat.
     """
     front, rear = vehicle.axle("front"), vehicle.axle("rear")
     xf, xr = front.hardpoints["wheel_centre"][0], rear.hardpoints["wheel_centre"][0]
 
     def mount(axle) -> np.ndarray:
-        pts = [axle.hardpoints[h.name] for h in axle.template.hardpoints if h.attach == "body"]
-        return np.mean(pts, axis=0)
+        # Inboard of and above the wheel centre: a place set by the car, not by the DPs, so
+        # moving a body-side hardpoint moves its site on the lump, never the body's mass.
+        wc = np.array(axle.hardpoints["wheel_centre"])
+        return wc + np.array([0.0, -MOUNT_INBOARD_MM, MOUNT_ABOVE_MM])
 
     fm, rm = mount(front), mount(rear)
     s = vehicle.sensors
