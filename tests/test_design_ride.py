@@ -94,22 +94,20 @@ def test_ride_matrix_column_equals_two_explicit_runs(car, cli, tmp_path):
     np.testing.assert_allclose(a[:, 0], explicit, rtol=1e-9, atol=0)
 
 
-def test_pinned_mount_lumps_keeps_the_mounts_and_restores_the_model(car):
+def test_mount_lumps_do_not_move_with_the_body_side_dps(car):
+    """A body-side DP moves only its site on the mount lump, not the body's mass: the ride
+    columns of body-side DPs are the linkage effect alone."""
     from ridesim.mjcf import flexbody
 
-    ax = car.axle("front")
-    moved = car.with_axle(ax.with_hardpoints({"lower_arm_rear": (2099.0, 358.0, 152.0)}))
     mounts = lambda v: {l.name: l.pos_mm for l in flexbody.layout(v) if l.name.endswith("_mount")}  # noqa: E731
-    before = mounts(moved)
-    assert before["front_right_mount"][0] != mounts(car)["front_right_mount"][0]
-    original = flexbody.layout
-    ride._EQUILIBRIA["sentinel"] = None
-    with dr.pinned_mount_lumps(car):
-        assert mounts(moved) == mounts(car)
-        assert "sentinel" not in ride._EQUILIBRIA
-    assert flexbody.layout is original and mounts(moved) == before
-    assert "sentinel" in ride._EQUILIBRIA
-    del ride._EQUILIBRIA["sentinel"]
+    moved = car
+    for a in ("front", "rear"):
+        ax = moved.axle(a)
+        body = {h.name: tuple(c + 20.0 for c in ax.hardpoints[h.name])
+                for h in ax.template.hardpoints if h.attach == "body"}
+        assert body
+        moved = moved.with_axle(ax.with_hardpoints(body))
+    assert mounts(moved) == mounts(car)
 
 
 # --- axiom 2 -----------------------------------------------------------------------------------

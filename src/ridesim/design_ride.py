@@ -32,27 +32,22 @@ sum_i I_i(axiom 1) + 1e-6`` (default sdf_tol 0.05: the SDFs at most 5 % worse th
 trial that breaks it is shortened (halved) before it is run. The per-FR indices are
 reported beside it.
 
-Two things about the generated model that this study makes visible (and reports):
+Equilibrium noise, a property of the generated model that this study makes visible (and
+reports): a car is settled at zero stroke to a tolerance (``STROKE_TOL_MM`` of
+:mod:`ridesim.mjcf.statics`); a run warm-started from a nearby car settles tighter. The mean
+RMSI of a cold run and of a warm one differ by a small offset, estimated from the matrix runs
+as max_j |(f(+h) + f(-h))/2 - f(0)|. Differences between designs smaller than it are not
+significant. Axiom 2's line search compares warm runs only (all from the axiom-1 car), so its
+comparisons are consistent; the per-design numbers of Fig. 9 are plain cold runs, as
+``ridesim simulate --vehicle FILE`` gives them.
 
-* Equilibrium noise. A car is settled at zero stroke to a tolerance (``STROKE_TOL_MM`` of
-  :mod:`ridesim.mjcf.statics`); a run warm-started from a nearby car settles tighter. The
-  mean RMSI of a cold run and of a warm one differ by a small offset, estimated from the
-  matrix runs as max_j |(f(+h) + f(-h))/2 - f(0)|. Differences between designs smaller than
-  it are not significant. Axiom 2's line search compares warm runs only (all from the axiom-1
-  car), so its comparisons are consistent; the per-design numbers of Fig. 9 are plain cold
-  runs, as ``ridesim simulate --vehicle FILE`` gives them.
-* Mount-lump mass position. The generated body places each suspension-mount lump (45 kg
-  front, 40 kg rear) at the centroid of the corner's body-side hardpoints, so moving a
-  body-side hardpoint also moves body mass. :func:`mount_lump_check` measures how much of a
-  body-side DP's ride sensitivity is that mass shift (the same runs with the lumps pinned at
-  the design's centroids) and gives the corrected matrix (linkage effect only), which the
-  combined marks use by default: in a real car moving a bush does not move the body's mass.
+The generated body's suspension-mount lumps sit at a fixed offset from each wheel centre (not
+a DP), so they do not move with the DPs.
 """
 from __future__ import annotations
 
 import sys
 import time
-from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -165,90 +160,9 @@ def ride_matrix(vehicle: Vehicle, axle: str, step_mm: float = DEFAULT_STEP_MM, s
                          workers, store, progress)[axle]
 
 
-# --- mount-lump mass position ---------------------------------------------------------------
-@contextmanager
-def pinned_mount_lumps(design: Vehicle):
-    """Within the block, the generated body keeps its suspension-mount lumps where ``design``
-    has them, whatever the hardpoints (a diagnostic of the mass-position effect).
-
-    Applies to models built in this process (and in workers forked from it): use the
-    ``serial`` or ``threads`` executor. The equilibrium cache is set aside meanwhile.
-    """
-    from ridesim import ride
-    from ridesim.mjcf import flexbody
-
-    original = flexbody.layout
-    fixed = {lump.name: lump.pos_mm for lump in original(design) if lump.name.endswith("_mount")}
-
-    def layout(vehicle):
-        return [replace(lump, pos_mm=fixed[lump.name]) if lump.name in fixed else lump for lump in original(vehicle)]
-
-    saved = dict(ride._EQUILIBRIA)
-    ride._EQUILIBRIA.clear()
-    flexbody.layout = layout
-    try:
-        yield
-    finally:
-        flexbody.layout = original
-        ride._EQUILIBRIA.clear()
-        ride._EQUILIBRIA.update(saved)
-
-
 def _dp_objects(axle, labels) -> list[DP]:
     by_label = {d.label: d for d in axle_dps(axle, "all")}
     return [by_label[lab] for lab in labels]
-
-
-def body_side(axle, dps) -> list[DP]:
-    return [d for d in dps if axle.template.hardpoint(d.hardpoint).attach == "body"]
-
-
-@dataclass(frozen=True)
-class MountCheck:
-    """Ride columns of the body-side DPs with the mount lumps following (as generated) and
-    pinned; ``corrected``: the matrix with the pinned columns (linkage effect only)."""
-
-    axle: str
-    dps: tuple[str, ...]
-    follow: np.ndarray  # (5, k)
-    pinned: np.ndarray  # (5, k)
-    corrected: DesignMatrix
-
-    @property
-    def artifact(self) -> np.ndarray:
-        return self.follow - self.pinned
-
-    def share(self) -> np.ndarray:
-        """Per DP, the largest |artifact| / |follow| over the positions (0..)."""
-        if not self.follow.size:
-            return np.zeros(0)
-        art, fol = np.abs(self.artifact), np.abs(self.follow)
-        r = np.divide(art, fol, out=np.where(art > 0, 1.0, 0.0), where=fol > 0)
-        return np.minimum(np.max(r, axis=0), 10.0)
-
-
-def mount_lump_check(vehicle: Vehicle, dm: DesignMatrix, step_mm: float | None = None, spec=None,
-                     workers: int | None = None, progress: bool = True) -> MountCheck:
-    """Re-run the body-side columns of a ride matrix with the mount lumps pinned."""
-    ax = vehicle.axle(dm.axle)
-    dps = _dp_objects(ax, dm.dps)
-    body = body_side(ax, dps)
-    step = step_mm or dm.meta.get("step_mm", DEFAULT_STEP_MM)
-    spec = spec or dm.meta.get("run")
-    if not body:
-        return MountCheck(dm.axle, (), np.zeros((len(dm.frs), 0)), np.zeros((len(dm.frs), 0)), dm)
-    with pinned_mount_lumps(vehicle):
-        plan = rmx.ride_design_tasks(vehicle, dm.axle, step, spec, dps=body)
-        results = sweep.run_tasks(plan.tasks, "threads", workers, None, progress=progress,
-                                  label=f"mount lumps pinned {dm.axle}")
-        pinned = plan.assemble(results)
-    idx = [dm.dps.index(d.label) for d in body]
-    a = dm.matrix.copy()
-    follow = a[:, idx].copy()
-    a[:, idx] = pinned.matrix
-    corrected = replace(dm, matrix=a, method=dm.method + "+pinned-mounts",
-                        meta={**dm.meta, "pinned_columns": [d.label for d in body]})
-    return MountCheck(dm.axle, tuple(d.label for d in body), follow, pinned.matrix.copy(), corrected)
 
 
 # --- combined marks (Tables 17, 18) ------------------------------------------------------------
@@ -743,10 +657,8 @@ class RideStudy:
 
     vehicle: Vehicle
     sdf: dict  # axle -> design.Study (axiom 1)
-    ride: dict[str, DesignMatrix]  # as generated (Tables 15, 16)
-    mounts: dict[str, MountCheck]
-    marks: dict[str, CombinedMarks]  # Tables 17, 18 (on the corrected matrices if pinned)
-    marks_follow: dict[str, CombinedMarks]  # the same on the matrices as generated
+    ride: dict[str, DesignMatrix]  # Tables 15, 16
+    marks: dict[str, CombinedMarks]  # Tables 17, 18
     axiom1: Vehicle
     axiom2: Vehicle
     result: Axiom2Result
@@ -754,7 +666,6 @@ class RideStudy:
     noise: dict[str, float]
     settings: dict
     timings: dict[str, float] = field(default_factory=dict)
-    follow_prediction: dict = field(default_factory=dict)
 
 
 def axiom_vehicles(vehicle: Vehicle, studies: dict) -> Vehicle:
@@ -782,11 +693,10 @@ def linear_prediction(matrix: dict[str, DesignMatrix], marks: dict[str, Combined
 
 def ride_study(vehicle: Vehicle, spec=None, step_mm: float = DEFAULT_STEP_MM, dps: dict | None = None,
                executor: str = "processes", workers: int | None = None, store: sweep.Store | None = None,
-               pin_mounts: bool = True, ride_threshold: float = RIDE_SENSITIVE,
-               sdf_threshold: float = SDF_SENSITIVE, limit_mm: float = DEFAULT_LIMIT_MM,
-               sdf_tol: float = SDF_TOLERANCE, objective: str = "mean", max_iter: int = AXIOM2_ITER,
-               groups: str = "paper", progress: bool = True) -> RideStudy:
-    """Axiom 1 (SDF studies), ride matrices, mount-lump check, marks, axiom 2, Fig. 9 runs."""
+               ride_threshold: float = RIDE_SENSITIVE, sdf_threshold: float = SDF_SENSITIVE,
+               limit_mm: float = DEFAULT_LIMIT_MM, sdf_tol: float = SDF_TOLERANCE, objective: str = "mean",
+               max_iter: int = AXIOM2_ITER, groups: str = "paper", progress: bool = True) -> RideStudy:
+    """Axiom 1 (SDF studies), ride matrices, marks, axiom 2, Fig. 9 runs."""
     from ridesim import design
 
     objective_weights(objective)  # fail early on a bad name
@@ -802,17 +712,7 @@ def ride_study(vehicle: Vehicle, spec=None, step_mm: float = DEFAULT_STEP_MM, dp
         f"executor {executor}")
     rides = ride_matrices(vehicle, ("front", "rear"), step_mm, run, dps, executor, workers, store, progress)
     timings["ride matrices"] = time.perf_counter() - t
-    t = time.perf_counter()
-    mounts = {}
-    if pin_mounts:
-        log("ride study: body-side columns again with the mount lumps pinned (mass-position check)")
-        for a in ("front", "rear"):
-            mounts[a] = mount_lump_check(vehicle, rides[a], step_mm, run, workers, progress)
-    timings["mount-lump check"] = time.perf_counter() - t
-    used = {a: (mounts[a].corrected if pin_mounts else rides[a]) for a in rides}
-    marks = {a: combined_marks(studies[a].matrix, used[a], ride_threshold, sdf_threshold) for a in rides}
-    marks_follow = {a: combined_marks(studies[a].matrix, rides[a], ride_threshold, sdf_threshold) for a in rides}
-    follow_prediction = linear_prediction(rides, marks_follow, limit_mm, objective)
+    marks = {a: combined_marks(studies[a].matrix, rides[a], ride_threshold, sdf_threshold) for a in rides}
     t = time.perf_counter()
     movable = movable_dps(vehicle, marks)
     log(f"ride study: axiom 2 over {len(movable)} decoupled DP(s): {', '.join(d.label for d in movable) or 'none'}")
@@ -835,20 +735,18 @@ def ride_study(vehicle: Vehicle, spec=None, step_mm: float = DEFAULT_STEP_MM, dp
     timings["Fig. 9 runs"] = time.perf_counter() - t
     noise = {p: max(rides[a].meta["equilibrium_offset"][p] for a in rides) for p in POSITIONS}
     settings = {"run": run, "step_mm": step_mm, "executor": executor, "workers": workers,
-                "pin_mounts": pin_mounts, "ride_threshold": ride_threshold, "sdf_threshold": sdf_threshold,
-                "limit_mm": limit_mm, "sdf_tol": sdf_tol, "objective": objective, "max_iter": max_iter,
-                "groups": groups, "dps": {a: [d.label for d in v] for a, v in (dps or {}).items()},
-                "axiom2_runs": problem.calls}
+                "ride_threshold": ride_threshold, "sdf_threshold": sdf_threshold, "limit_mm": limit_mm,
+                "sdf_tol": sdf_tol, "objective": objective, "max_iter": max_iter, "groups": groups,
+                "dps": {a: [d.label for d in v] for a, v in (dps or {}).items()}, "axiom2_runs": problem.calls}
     timings["total"] = time.perf_counter() - t0
-    return RideStudy(vehicle, studies, rides, mounts, marks, marks_follow, axiom1, axiom2, result, rmsi, noise,
-                     settings, timings, follow_prediction)
+    return RideStudy(vehicle, studies, rides, marks, axiom1, axiom2, result, rmsi, noise, settings, timings)
 
 
 __all__ = [
     "RIDE_FRS", "RIDE_SENSITIVE", "SDF_SENSITIVE", "SDF_TOLERANCE", "DEFAULT_STEP_MM", "DEFAULT_LIMIT_MM",
     "AXIOM2_ITER", "OBJECTIVES", "ride_matrix", "ride_matrices", "select_dps", "parse_dp_numbers",
-    "pinned_mount_lumps", "MountCheck", "mount_lump_check", "CombinedMarks", "combined_marks", "mark_of",
-    "MovableDP", "Axiom2Problem", "VehicleAxiom2Problem", "Axiom2Result", "Axiom2Step", "Trial", "SdfCheck",
-    "axiom2_search", "movable_dps", "objective_weights", "plot_sdf_curves", "plot_rmsi_bars", "plot_combined",
-    "RideStudy", "ride_study", "axiom_vehicles", "linear_prediction",
+    "CombinedMarks", "combined_marks", "mark_of", "MovableDP", "Axiom2Problem", "VehicleAxiom2Problem",
+    "Axiom2Result", "Axiom2Step", "Trial", "SdfCheck", "axiom2_search", "movable_dps", "objective_weights",
+    "plot_sdf_curves", "plot_rmsi_bars", "plot_combined", "RideStudy", "ride_study", "axiom_vehicles",
+    "linear_prediction",
 ]

@@ -317,37 +317,13 @@ def _ride_section(page: Page, st, outdir: Path, axle: str, table_no: int) -> Non
     page.p(f"A_ij = d(mean RMSI at position i)/dDP_j (Eq. 11, {dm.units}) by central differences of ride runs "
            f"(+-{dm.meta.get('step_mm', 1):g} mm, {dm.meta.get('runs', '?')} runs). Mean RMSI at the design: "
            + ", ".join(f"{f.split(' ', 1)[1]} {v:.5g}" for f, v in zip(dm.frs, dm.fr_values)) + " m/s^2.")
-    _classification(page, dm, cl, dom, f"Table {table_no} (ours, the model as generated)")
+    _classification(page, dm, cl, dom, f"Table {table_no} (ours)")
     name = f"fig_ride_matrix_{axle}.png"
     design_report.plot_matrix(outdir / name, dm, cl, dom, title=f"ride design matrix (Eq. 11), {axle} axle, "
                               f"row-normalised (cf. Table {table_no}); boxes: dominant")
     page.figure(name, f"Table {table_no} as a heat map (the paper marks only strong and weak; we add normal).")
     page.p(f"Matrix type (Table 4): {matrix_type(dm).describe()}. Dominant DPs: " + "; ".join(
         f"{fr}: {', '.join(d.split(' ')[0] for d, _ in v) or '-'}" for fr, v in dom.items()) + ".")
-    mc = st.mounts.get(axle)
-    if mc is not None and mc.dps:
-        share = mc.share()
-        rows = []
-        for k, d in enumerate(mc.dps):
-            rows.append([d] + [f"{mc.follow[i, k]:+.2e} / {mc.pinned[i, k]:+.2e}" for i in range(len(dm.frs))]
-                        + [(f"{100 * min(share[k], 9.99):.0f} %", "bad" if share[k] > 0.5 else "")])
-        page.table(["body-side DP"] + [f.split(" ", 1)[1] for f in dm.frs] + ["mass-position share"], rows,
-                   "Mount-lump check: A_ij with the suspension-mount lumps following the hardpoints (as generated) / "
-                   "pinned at the design's centroid. Share: largest |difference| / |as generated| over the positions")
-        bad = [d for d, s_ in zip(mc.dps, share) if s_ > 0.5]
-        cdm = mc.corrected
-        ccl, cdom = classify(cdm), dominant_dps(cdm)
-        _classification(page, cdm, ccl, cdom, f"Table {table_no} (ours, linkage only: the body-side columns with the "
-                        "mount lumps pinned; what Tables 17/18 use)")
-        page.p("Dominant DPs, linkage only: " + "; ".join(
-            f"{fr}: {', '.join(d.split(' ')[0] for d, _ in v) or '-'}" for fr, v in cdom.items()) + ".")
-        page.p("The generated body puts each suspension-mount lump (45 kg front, 40 kg rear) at the centroid of the "
-               "corner's body-side hardpoints, so moving a body-side hardpoint also moves body mass. "
-               + (f"For {', '.join(d.split(' ')[0] for d in bad)} most of the ride sensitivity is that mass shift, "
-                  "not the linkage. " if bad else "No body-side DP here owes most of its ride sensitivity to it. ")
-               + "Tables 17/18 and axiom 2 use the pinned (linkage-only) columns"
-               + (" (--pin-mount-lumps default)." if st.settings["pin_mounts"] else "; this run did not pin them."),
-               "warn" if bad else "note")
     off = dm.meta.get("equilibrium_offset", {})
     if off:
         page.p("Equilibrium noise floor: a car settled from cold stops within the stroke tolerance of the static "
@@ -393,12 +369,6 @@ def _combined_section(page: Page, st, outdir: Path, axle: str, table_no: int) ->
                "(VIP); ours pair kingpin offset with the VIP and caster with the passenger (DESIGN.md order of the "
                "positions). Compare the overall marks. The scan keeps the marks but garbles some row numbers and "
                "loses the shading of the decoupled DPs; Table 18 (multi-link) is lost entirely.", "note")
-    cf = st.marks_follow[axle]
-    diff = [(d, a, b) for d, a, b in zip(cm.dps, cf.overall, cm.overall) if a != b]
-    if diff:
-        page.p("With the ride matrix as generated (mount lumps following the hardpoints) the overall marks would "
-               "differ: " + "; ".join(f"{d.split(' ')[0]} {a or BLANK} instead of {b or BLANK}" for d, a, b in diff)
-               + ".", "warn")
 
 
 def _axiom2_section(page: Page, st) -> None:
@@ -478,15 +448,14 @@ def verdict(st) -> tuple[str, str]:
                    "small")
     if binding:
         why.append(f"{', '.join(binding)} reached the move limit")
-    used = {a: (st.mounts[a].corrected if st.mounts else st.ride[a]) for a in st.ride}
     rel = []
     for d in r.dps:
         a, lab = d.split(" ", 1)
-        dm = used[a]
+        dm = st.ride[a]
         j = dm.dps.index(lab)
         rm = np.max(np.abs(dm.matrix), axis=1)
         rel.append(float(np.max(np.abs(dm.matrix[:, j]) / rm)))
-    full = linear_prediction(used, st.marks, st.settings["limit_mm"], r.objective)["change"]["vip"]
+    full = linear_prediction(st.ride, st.marks, st.settings["limit_mm"], r.objective)["change"]["vip"]
     why.append("the decoupled DPs are weak for ride: their largest |A_ij| is "
                + ", ".join(f"{x:.2f}" for x in rel) + " of the row maximum (the strongly ride-sensitive DPs all "
                f"move SDFs too: C); even at the full +-{st.settings['limit_mm']:g} mm, ignoring the SDF tolerance, "
@@ -532,13 +501,6 @@ def _fig9_section(page: Page, st, outdir: Path) -> None:
     page.p(f"The paper's headline (axiom 2 lowers the mean RMSI at the VIP relative to axiom 1): {short}.",
            "warn" if not short.startswith("yes") else "note")
     page.p(expl)
-    fp = st.follow_prediction
-    if fp.get("moves_mm"):
-        ch = fp["change"]
-        page.p("For comparison, on the ride matrices as generated (mount lumps following the hardpoints) the A DPs "
-               f"would be {', '.join(fp['moves_mm'])}, and a linear model at +-{st.settings['limit_mm']:g} mm predicts "
-               f"changes of {', '.join(f'{p} {v:+.1e}' for p, v in ch.items())} m/s^2 (no SDF check): mostly the "
-               "mass shift of the mount lumps, not a suspension effect.", "small")
     worse = [p for p in POSITIONS if a1[p] - d[p] > st.noise[p]]
     better = [p for p in POSITIONS if d[p] - a1[p] > st.noise[p]]
     ours = (f"ours: axiom 1 is worse than the design beyond the noise floor at {len(worse)} of 5 positions"
@@ -549,7 +511,7 @@ def _fig9_section(page: Page, st, outdir: Path) -> None:
            f"{ours}.", "note")
 
 
-def _notes(page: Page, st, quick: bool) -> None:
+def _notes(page: Page, quick: bool) -> None:
     page.h(2, "Notes: why our numbers differ from the paper's", "notes")
     page.ul([
         "Targets: the desired SDF curves of Eq. 5 come from an unpublished thesis (Bae, 2003); the built-in "
@@ -566,8 +528,8 @@ def _notes(page: Page, st, quick: bool) -> None:
         "paper's ride tables show two. A/B/C: sensitive = not weak (>= 0.1 of the row maximum) by default.",
         "Equilibrium noise: separately settled designs differ by up to the noise floor shown with Tables 15/16; "
         "axiom 2's search compares warm-started runs only.",
-        "Mount lumps: see the mount-lump check under Tables 15/16; Tables 17/18 and axiom 2 use the linkage-only "
-        "(pinned) columns" + ("." if st.settings["pin_mounts"] else " - not in this run (--no-pin-mount-lumps)."),
+        "Mount lumps: the body's suspension-mount lumps sit at a fixed offset from each wheel centre (not a DP), so "
+        "they do not move with the DPs.",
     ] + (["QUICK configuration: short runs and a few DPs only; the numbers are not the study's."] if quick else []))
 
 
@@ -685,16 +647,13 @@ def write_report(outdir, vehicle=None, quick: bool = False, executor: str = "pro
     _axiom2_section(page, st)
     _fig8_section(page, st, outdir)
     _fig9_section(page, st, outdir)
-    _notes(page, st, quick)
+    _notes(page, quick)
     # files beside the page
     written = ["index.html", "report.json"]
     for a in ("front", "rear"):
         files.write_text(outdir / f"sdf_matrix_{a}.csv", st.sdf[a].matrix.to_csv())
         files.write_text(outdir / f"ride_matrix_{a}.csv", st.ride[a].to_csv())
         written += [f"sdf_matrix_{a}.csv", f"ride_matrix_{a}.csv"]
-        if st.mounts.get(a) is not None and st.mounts[a].dps:
-            files.write_text(outdir / f"ride_matrix_{a}_pinned_mounts.csv", st.mounts[a].corrected.to_csv())
-            written.append(f"ride_matrix_{a}_pinned_mounts.csv")
     for key, veh, what in (("axiom1", st.axiom1, "axiom 1: both axles' SDF sequential designs (Eq. 9)"),
                            ("axiom2", st.axiom2, "axiom 2: axiom 1 with the decoupled DPs moved for ride")):
         text = f"# ridesim report: {what}.\n# Source vehicle {v.name!r}.\n\n" + veh.to_toml()
@@ -717,11 +676,9 @@ def write_report(outdir, vehicle=None, quick: bool = False, executor: str = "pro
         "ride_matrix": {a: st.ride[a].as_json() for a in st.ride},
         "ride_dominant": {a: {fr: [d for d, _ in lst] for fr, lst in dominant_dps(st.ride[a]).items()}
                           for a in st.ride},
-        "mount_check": {a: {"dps": list(m.dps), "share": list(map(float, m.share()))} for a, m in st.mounts.items()},
         "combined": {a: st.marks[a].as_json() for a in st.marks},
         "axiom2": r.as_json(), "rmsi_mean": st.rmsi, "noise_floor": st.noise,
-        "verdict": short, "explanation": expl, "follow_prediction": st.follow_prediction,
-        "figures": page.figures,
+        "verdict": short, "explanation": expl, "figures": page.figures,
     }
     files.write_text(outdir / "report.json", json.dumps(summary, indent=1, allow_nan=False, default=float))
     files.write_text(outdir / "index.html", page.render())
