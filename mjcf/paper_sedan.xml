@@ -1,7 +1,9 @@
 <mujoco model="paper-sedan">
   <compiler angle="radian" meshdir="assets" inertiafromgeom="false"/>
 
-  <option timestep="0.0005" tolerance="1e-10" iterations="50"/>
+  <option timestep="0.0005" tolerance="1e-10" iterations="50">
+    <flag contact="disable"/>
+  </option>
 
   <size nkey="1"/>
 

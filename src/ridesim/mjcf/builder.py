@@ -126,6 +126,8 @@ class _Builder:
         opt.iterations = 50
         opt.tolerance = 1e-10
         opt.gravity = [0.0, 0.0, -GRAVITY]
+        # nothing collides (the tyres are actuators on the road profile): skip collision
+        opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
         s.visual.global_.offwidth = 1920
         s.visual.global_.offheight = 1080
         s.stat.extent = 4.0
