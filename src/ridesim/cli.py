@@ -164,6 +164,8 @@ def cmd_modal(args) -> int:
 def cmd_design_matrix(args) -> int:
     from ridesim import design, design_report, files
 
+    if args.kind == "ride":
+        return _cmd_ride_matrix(args)
     ax = _vehicle(args).axle(args.axle)
     step = design.DEFAULT_STEP_MM if args.step is None else args.step
     if not (np.isfinite(step) and step > 0):
@@ -189,6 +191,59 @@ def cmd_design_matrix(args) -> int:
     return 0
 
 
+def _cmd_ride_matrix(args) -> int:
+    """`design-matrix --kind ride`: Eq. 11 from perturbed ride runs (design_ride)."""
+    from ridesim import design_report, design_ride, files, sweep
+    from ridesim.axiomatic import classify, dominant_dps, matrix_type
+    from ridesim.ride import RunSpec
+
+    v = _vehicle(args)
+    step = design_ride.DEFAULT_STEP_MM if args.step is None else args.step
+    if not (np.isfinite(step) and step > 0):
+        raise UserError(f"--step: found {args.step}, expected a positive step in mm (e.g. 1)")
+    spec = RunSpec(road=args.road, speed_kph=args.speed, duration_s=args.duration)
+    dps = design_ride.select_dps(v.axle(args.axle), design_ride.parse_dp_numbers(args.dps), args.dp_set)
+    store = sweep.Store(args.store) if args.store else None
+    dm = design_ride.ride_matrix(v, args.axle, step, spec, dps, args.executor, args.workers, store)
+    cl, dom = classify(dm), dominant_dps(dm)
+    if args.output:
+        files.write_text(args.output, dm.to_csv())
+    if args.plot:
+        design_report.plot_matrix(args.plot, dm, cl, dom, title=f"ride design matrix (Eq. 11), {args.axle} axle, "
+                                  "row-normalised (cf. Tables 15/16); X strong, o normal, 0 weak, box: dominant")
+    if args.json:
+        _emit_json(dm.as_json())
+        return 0
+    print(design_report.matrix_report(dm, cl, dom, matrix_type(dm)))
+    off = dm.meta.get("equilibrium_offset", {})
+    print("equilibrium noise floor (warm - cold runs, m/s^2): " + ", ".join(f"{p} {x:.1e}" for p, x in off.items()))
+    return 0
+
+
+def cmd_report(args) -> int:
+    from ridesim import report, sweep
+    from ridesim.ride import RunSpec
+
+    v = _vehicle(args)
+    kw = dict(ride_threshold=args.ride_threshold, sdf_threshold=args.sdf_threshold, limit_mm=args.limit_mm,
+              sdf_tol=args.sdf_tol, objective=args.objective)
+    if args.axiom2_iter is not None:
+        kw["max_iter"] = args.axiom2_iter
+    if args.duration is not None:
+        kw["spec"] = RunSpec(duration_s=args.duration)
+    store = sweep.Store(args.store) if args.store else None
+    res = report.write_report(args.output, v, args.quick, args.executor, args.workers, store, **kw)
+    if args.json:
+        s = res.summary
+        _emit_json({"html": str(res.path), "wall_s": res.wall_s, "quick": s["quick"], "verdict": s["verdict"],
+                    "rmsi_mean": s["rmsi_mean"], "decoupled": {a: c["decoupled"] for a, c in s["combined"].items()},
+                    "figures": s["figures"]})
+        return 0
+    print(f"wrote {res.path} in {res.wall_s:.1f} s")
+    print(f"axiom 2 at the VIP: {res.summary['verdict']}")
+    return 0
+
+
 def cmd_design(args) -> int:
     from ridesim import design, design_report, files, vehicle
 
@@ -211,9 +266,11 @@ def cmd_design(args) -> int:
 
 
 def _run_spec(args):
+    from ridesim import roads
     from ridesim.ride import RunSpec
 
-    return RunSpec(road=args.road, speed_kph=args.speed, duration_s=args.duration, tyre=args.tyre,
+    road = roads.load_road_file(args.road) if args.road.endswith(".toml") else args.road
+    return RunSpec(road=road, speed_kph=args.speed, duration_s=args.duration, tyre=args.tyre,
                    timestep_s=args.timestep)
 
 
@@ -269,7 +326,8 @@ def cmd_render(args) -> int:
 def _add_run_options(sp, duration: float = 3.0) -> None:
     """Road, speed, duration, tyre and timestep options of a ride run (read by _run_spec)."""
     sp.add_argument("--road", default="bar", help="road spec, e.g. bar, bar:height_mm=10,length_mm=10, "
-                    "haversine:height_mm=20,length_mm=300, iso8608:class=C,seed=1, csv:path=road.csv")
+                    "haversine:height_mm=20,length_mm=300, iso8608:class=C,seed=1, csv:path=road.csv, "
+                    "or a TOML file with a [road] table")
     sp.add_argument("--speed", type=float, default=40.0, metavar="KPH")
     sp.add_argument("--duration", type=float, default=duration, metavar="S")
     sp.add_argument("--tyre", choices=("envelope", "point"), default="envelope",
@@ -359,8 +417,9 @@ def build_parser() -> argparse.ArgumentParser:
     mo.add_argument("--json", action="store_true")
 
     dmx = add("design-matrix", cmd_design_matrix, "design matrix (Eq. 6) A_ij = dFR_i/dDP_j, classified")
-    dmx.add_argument("--kind", choices=("sdf",), default="sdf",
-                     help="sdf: performance indices of the SDFs (ride matrices come with the ride runs)")
+    dmx.add_argument("--kind", choices=("sdf", "ride"), default="sdf",
+                     help="sdf: performance indices of the SDFs (Eq. 6); ride: mean RMSI per position from "
+                     "perturbed ride runs (Eq. 11, central differences)")
     dmx.add_argument("--axle", choices=("front", "rear"), default="front")
     dmx.add_argument("--method", choices=("ift", "fd"), default="ift",
                      help="ift: exact implicit-function derivative (default); fd: central differences")
@@ -373,6 +432,14 @@ def build_parser() -> argparse.ArgumentParser:
     dmx.add_argument("--sensitivities", metavar="FILE.csv",
                      help="write the raw curve sensitivities dC/dDP per stroke point (exact, IFT) as CSV")
     dmx.add_argument("--json", action="store_true", help='print {"frs", "dps", "matrix"} on stdout')
+    dmr = dmx.add_argument_group("ride matrix (--kind ride; --step defaults to 1 mm, --method does not apply)")
+    dmr.add_argument("--dps", default=None, metavar="LIST", help="only these DPs, e.g. 9,12,21 or 1-6 (default all)")
+    dmr.add_argument("--road", default="bar", help="road spec of the runs (default: the paper's bar)")
+    dmr.add_argument("--speed", type=float, default=40.0, metavar="KPH")
+    dmr.add_argument("--duration", type=float, default=3.0, metavar="S")
+    dmr.add_argument("--executor", choices=("serial", "threads", "processes", "dask"), default="processes")
+    dmr.add_argument("--workers", type=int, default=None, metavar="N", help="default: CPU cores")
+    dmr.add_argument("--store", default=None, metavar="DIR", help="result store (finished runs are reused)")
 
     ds = add("design", cmd_design, "axiomatic design: classification, new DPs, order, sequential design (Eq. 9)")
     ds.add_argument("--axle", choices=("front", "rear"), default="front")
@@ -390,7 +457,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     sm = add("simulate", cmd_simulate, "ride run (default: the paper's 10 x 10 mm bar at 40 km/h) and comfort metrics")
     sm.add_argument("--road", default="bar", help="road spec, e.g. bar, bar:height_mm=10,length_mm=10, "
-                    "haversine:height_mm=20,length_mm=300, iso8608:class=C,seed=1, csv:path=road.csv")
+                    "haversine:height_mm=20,length_mm=300, iso8608:class=C,seed=1, csv:path=road.csv, "
+                    "or a TOML file with a [road] table")
     sm.add_argument("--speed", type=float, default=40.0, metavar="KPH")
     sm.add_argument("--duration", type=float, default=3.0, metavar="S")
     sm.add_argument("--tyre", choices=("envelope", "point"), default="envelope",
@@ -448,6 +516,27 @@ def build_parser() -> argparse.ArgumentParser:
     sw.add_argument("--plot", metavar="FILE.png", help="each output against each parameter")
     sw.add_argument("--tornado", metavar="FILE.png", help="sensitivities: each parameter's effect on each output")
     sw.add_argument("--json", action="store_true")
+
+    rp = add("report", cmd_report, "the whole axiomatic study (SDF and ride) as an HTML report in the paper's order")
+    rp.add_argument("-o", "--output", required=True, metavar="DIR", help="output folder (index.html, figures, data)")
+    rp.add_argument("--quick", action="store_true",
+                    help="reduced configuration (1 s runs, a few DPs, one axiom-2 iteration; about a minute)")
+    rp.add_argument("--executor", choices=("serial", "threads", "processes", "dask"), default="processes")
+    rp.add_argument("--workers", type=int, default=None, metavar="N", help="default: CPU cores")
+    rp.add_argument("--store", default=None, metavar="DIR", help="result store (finished runs are reused)")
+    rp.add_argument("--duration", type=float, default=None, metavar="S", help="ride run length (default 3 s)")
+    rp.add_argument("--limit-mm", type=float, default=20.0, help="hardpoint move limit per coordinate, mm")
+    rp.add_argument("--sdf-tol", type=float, default=0.05,
+                    help="axiom 2 may raise each axle's sum of SDF indices by at most this fraction (default 0.05)")
+    rp.add_argument("--ride-threshold", type=float, default=0.1,
+                    help="ride-sensitive (A): |A_ij| >= this fraction of the row maximum (default 0.1)")
+    rp.add_argument("--sdf-threshold", type=float, default=0.1,
+                    help="SDF-sensitive (B): |A_ij| >= this fraction of the row maximum (default 0.1)")
+    rp.add_argument("--objective", default="mean", choices=("mean", "driver", "floor", "steering", "vip",
+                                                            "passenger"),
+                    help="axiom 2 lowers the mean over the positions (default) or one position's mean RMSI")
+    rp.add_argument("--axiom2-iter", type=int, default=None, metavar="N", help="axiom-2 iterations (default 2)")
+    rp.add_argument("--json", action="store_true", help="print a JSON summary on stdout")
 
     vh = sub.add_parser("vehicle", help="export or check a vehicle file")
     vsub = vh.add_subparsers(dest="action", required=True)

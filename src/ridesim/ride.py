@@ -106,7 +106,8 @@ def equilibrium(vehicle: Vehicle, reference: Vehicle | None = None) -> statics.E
     ``reference``: a nearby design (e.g. the unperturbed car of a DP study) whose own
     equilibrium warm-starts this one; deterministic, since the reference's is.
     """
-    key = hashlib.sha256(vehicle.to_toml().encode()).hexdigest()
+    blob = vehicle.to_toml() + "\0" + (reference.to_toml() if reference is not None else "")
+    key = hashlib.sha256(blob.encode()).hexdigest()  # cold and warm-started are different results
     if key not in _EQUILIBRIA:
         warm = equilibrium(reference) if reference is not None else None
         preloads = warm.preloads if warm is not None else statics.first_estimate(vehicle)

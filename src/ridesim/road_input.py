@@ -8,6 +8,9 @@ raw profile. These series are the tyre actuators' controls: no Python in the ste
 """
 from __future__ import annotations
 
+import json
+import threading
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
@@ -36,24 +39,75 @@ def corner_offset_m(vehicle: Vehicle, corner: str) -> float:
     return float(si(vehicle.axle(axle).hardpoints["tyre_contact"][0] - xf))
 
 
-def effective_heights(vehicle: Vehicle, road: roads.Road, d: np.ndarray, model: str) -> dict[tuple[str, str], np.ndarray]:
-    """Heights each (axle, track) feels on the distance grid d (m)."""
+def effective_heights(vehicle: Vehicle, road: roads.Road, d: np.ndarray, model: str,
+                      road_key: str | None = None) -> dict[tuple[str, str], np.ndarray]:
+    """Heights each (axle, track) feels on the distance grid d (m).
+
+    ``road_key``: a text that identifies ``road`` (its spec); given, each profile is
+    computed once per (road, tyre radius, grid, model) in this process and reused (the
+    profile is a pure function of these, so the numbers are the same; arrays read-only).
+    """
     out = {}
     for axle in ("front", "rear"):
         radius = float(si(vehicle.axle(axle).tyre.free_radius_mm))
         for track in roads.TRACKS:
-            h = np.asarray(road.height(d, track), dtype=float)
-            if model == "envelope":
-                h = tyre.effective_profile(d, h, tyre.TandemCamParams(radius=radius))[0]
+            key = None if road_key is None else (road_key, radius, d[0], d[-1], d.size, track, model)
+            h = _PROFILES.get(key) if key is not None else None
+            if h is None:
+                h = np.asarray(road.height(d, track), dtype=float)
+                if model == "envelope":
+                    h = tyre.effective_profile(d, h, tyre.TandemCamParams(radius=radius))[0]
+                if key is not None:
+                    h = _PROFILES.put(key, h)
             out[(axle, track)] = h
     return out
+
+
+class _ProfileCache:
+    """A small LRU of enveloped road profiles (thread-safe; values made read-only)."""
+
+    def __init__(self, size: int = 32):
+        self.size, self.items, self.lock = size, OrderedDict(), threading.Lock()
+
+    def get(self, key):
+        with self.lock:
+            h = self.items.get(key)
+            if h is not None:
+                self.items.move_to_end(key)
+            return h
+
+    def put(self, key, h: np.ndarray) -> np.ndarray:
+        h = np.array(h, dtype=float)
+        h.flags.writeable = False
+        with self.lock:
+            self.items[key] = h
+            while len(self.items) > self.size:
+                self.items.popitem(last=False)
+        return h
+
+    def clear(self) -> None:
+        with self.lock:
+            self.items.clear()
+
+
+_PROFILES = _ProfileCache()
+
+
+def _road_key(road_spec, road: roads.Road) -> str | None:
+    """A cache key for a road spec; None for a CSV profile (its file may change)."""
+    if isinstance(road, roads.CsvProfile):
+        return None
+    try:
+        return json.dumps(road_spec, sort_keys=True) if isinstance(road_spec, dict) else f"str:{road_spec}"
+    except (TypeError, ValueError):
+        return None
 
 
 def road_input(vehicle: Vehicle, road_spec, speed_mps: float, t: np.ndarray, model: str) -> RoadInput:
     road = roads.road_from_spec(road_spec)
     behind = max(corner_offset_m(vehicle, c) for c in CORNER_TRACKS) + 1.0
     d = np.arange(-behind, speed_mps * t[-1] + 1.0 + ROAD_DX_M, ROAD_DX_M)
-    heights = effective_heights(vehicle, road, d, model)
+    heights = effective_heights(vehicle, road, d, model, _road_key(road_spec, road))
     h_out, r_out = {}, {}
     for c, key in CORNER_TRACKS.items():
         dc = speed_mps * t - corner_offset_m(vehicle, c)

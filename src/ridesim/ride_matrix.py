@@ -1,0 +1,119 @@
+"""Ride design matrix (paper Eq. 11): A_ij = d mean RMSI_i / d DP_j from perturbed ride runs.
+
+FR_i = the mean RMSI (Eq. 10) at position i (paper Table 13: driver, floor, steering, VIP,
+passenger; m/s^2); DP_j = a hardpoint coordinate of the right corner (mm; the left corner
+mirrors it, as in the SDF matrix). Central differences over +-``step_mm``:
+
+    A_ij = (RMSI_i(DP_j + h) - RMSI_i(DP_j - h)) / 2h      (m/s^2 per mm)
+
+Each perturbed car is one :class:`ridesim.sweep.Task` whose equilibrium is warm-started from
+the unperturbed car's (``reference_toml``), so the 2 x n runs are independent and go through
+any executor of :mod:`ridesim.sweep`; the unperturbed car is one more run (the FR values).
+
+    tasks, assemble = ride_design_tasks(vehicle, "front", 1.0)
+    dm = assemble(sweep.run_tasks(tasks, "processes"))      # a DesignMatrix, kind "ride"
+
+or simply ``ride_design_matrix(vehicle, "front")``.
+"""
+from __future__ import annotations
+
+from typing import Callable, NamedTuple
+
+import numpy as np
+
+from ridesim import sweep
+from ridesim.design_matrix import DP, DesignMatrix, axle_dps, fr_labels, moved_hardpoints
+from ridesim.errors import UserError
+from ridesim.mjcf.builder import SENSOR_POSITIONS
+from ridesim.vehicle import Vehicle
+
+DEFAULT_STEP_MM = 1.0
+UNITS = "m/s^2/mm"
+
+
+class RidePlan(NamedTuple):
+    """The runs of one ride design matrix and how to assemble it from their results."""
+
+    tasks: list[sweep.Task]
+    assemble: Callable[[list[dict]], DesignMatrix]
+
+
+def _run_dict(spec) -> dict:
+    from ridesim.ride import RunSpec
+
+    if spec is None:
+        spec = RunSpec()
+    elif isinstance(spec, dict):
+        spec = RunSpec(**spec)
+    return spec.as_dict()
+
+
+def ride_design_tasks(vehicle: Vehicle, axle: str, step_mm: float = DEFAULT_STEP_MM, spec=None,
+                      dp_set: str | None = None, dps=None) -> RidePlan:
+    """Tasks (first the unperturbed car, then +h and -h per DP) and the assembler.
+
+    ``spec``: the run (a RunSpec or its dict; default the paper's bar test); ``dp_set`` /
+    ``dps``: which DPs (default the axle's own set, paper numbering).
+    """
+    if axle not in vehicle.axles:
+        raise UserError(f"axle: found {axle!r}, expected front or rear")
+    if not (np.isfinite(step_mm) and step_mm > 0):
+        raise UserError(f"ride design matrix step: found {step_mm}, expected a positive step in mm")
+    ax = vehicle.axle(axle)
+    dps: tuple[DP, ...] = axle_dps(ax, dp_set) if dps is None else tuple(dps)
+    run = _run_dict(spec)
+    ref = vehicle.to_toml()
+    centre = sweep.Task(ref, run, None, {"axle": axle, "dp": "", "delta_mm": 0.0})
+    tasks = [centre]
+    for dp in dps:
+        for sgn in (1.0, -1.0):
+            moved = vehicle.with_axle(ax.with_hardpoints(moved_hardpoints(ax, (dp,), (sgn * step_mm,))))
+            tasks.append(sweep.Task(moved.to_toml(), run, ref, {"axle": axle, "dp": dp.label,
+                                                                "delta_mm": sgn * step_mm}))
+    keys = [t.key for t in tasks]
+
+    def assemble(results: list[dict]) -> DesignMatrix:
+        by_key = {r["key"]: r for r in results}
+        missing = [k for k in keys if k not in by_key]
+        if missing:
+            raise UserError(f"ride design matrix ({axle}): {len(missing)} of its {len(keys)} runs have no result")
+        failed = [(t.inputs, by_key[t.key]["error"]) for t in tasks if by_key[t.key]["status"] != "ok"]
+        if failed:
+            (inp, err), n = failed[0], len(failed)
+            what = f"{inp['dp']} {inp['delta_mm']:+g} mm" if inp["dp"] else "the unperturbed car"
+            raise UserError(f"ride design matrix ({axle}): {n} run(s) failed, first {what}: {err}")
+
+        def rmsi(k):
+            out = by_key[k]["outputs"]
+            return np.array([out[f"rmsi_mean.{p}"] for p in SENSOR_POSITIONS])
+
+        a = np.empty((len(SENSOR_POSITIONS), len(dps)))
+        for j in range(len(dps)):
+            a[:, j] = (rmsi(keys[1 + 2 * j]) - rmsi(keys[2 + 2 * j])) / (2.0 * step_mm)
+        return DesignMatrix("ride", axle, fr_labels(SENSOR_POSITIONS), tuple(d.label for d in dps), a, "fd",
+                            rmsi(keys[0]), UNITS, {"step_mm": step_mm, "run": run, "runs": len(keys),
+                                                   "wall_s": float(sum(by_key[k]["wall_s"] for k in keys))})
+
+    return RidePlan(tasks, assemble)
+
+
+def ride_design_matrix(vehicle: Vehicle, axle: str, step_mm: float = DEFAULT_STEP_MM, spec=None,
+                       dp_set: str | None = None, executor: str = "processes", workers: int | None = None,
+                       store: sweep.Store | None = None, scheduler: str | None = None,
+                       progress: bool = True) -> DesignMatrix:
+    """Run the perturbations through an executor and assemble the ride design matrix."""
+    plan = ride_design_tasks(vehicle, axle, step_mm, spec, dp_set)
+    results = sweep.run_tasks(plan.tasks, executor, workers, store, scheduler, progress,
+                              label=f"ride matrix {axle}")
+    return plan.assemble(results)
+
+
+def ride_design_matrices(vehicle: Vehicle, axles=("front", "rear"), step_mm: float = DEFAULT_STEP_MM, spec=None,
+                         dp_set: str | None = None, executor: str = "processes", workers: int | None = None,
+                         store: sweep.Store | None = None, scheduler: str | None = None,
+                         progress: bool = True) -> dict[str, DesignMatrix]:
+    """Both axles' matrices from one pool of runs (the unperturbed car runs once)."""
+    plans = {a: ride_design_tasks(vehicle, a, step_mm, spec, dp_set) for a in axles}
+    tasks = [t for p in plans.values() for t in p.tasks]
+    results = sweep.run_tasks(tasks, executor, workers, store, scheduler, progress, label="ride matrix")
+    return {a: p.assemble(results) for a, p in plans.items()}
