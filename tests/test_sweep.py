@@ -437,3 +437,14 @@ def test_road_file_is_read_once_and_its_keys_are_parameters(tmp_path, builtin):
     assert [t.run["road"] for t in tasks] == [{"kind": "haversine", "height_mm": h, "length_mm": 300}
                                               for h in (10.0, 30.0)]
 
+
+
+@pytest.mark.parametrize("executor", ["serial", "threads"])
+def test_a_diverging_run_is_a_failed_row_on_every_executor(builtin, executor):
+    """MuJoCo resets a diverged state and rollout repeats it: that must not pass as a result."""
+    base = builtin.to_toml()
+    tasks = [sweep.Task(base, {"duration_s": 0.3, "settle_s": 0.1}),
+             sweep.Task(base, {"duration_s": 0.3, "settle_s": 0.1, "timestep_s": 0.005})]
+    ok, bad = sweep.run_tasks(tasks, executor, workers=2, progress=False)
+    assert ok["status"] == "ok" and ok["outputs"]["rmsi_mean.driver"] >= 0.0
+    assert bad["status"] == "failed" and "diverged at t =" in bad["error"], bad["error"]

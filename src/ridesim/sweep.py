@@ -344,8 +344,9 @@ def _threads(tasks, workers, on_result, **_):
             datas = [mujoco.MjData(models[0]) for _ in range(min(workers, len(items)))]
             states = np.stack([it[2].initial_state for it in items])
             controls = np.concatenate([it[2].control for it in items])
-            _, sd = rollout.rollout(models, datas, states, controls, nstep=sig[0])
-            out.extend(zip(items, sd))
+            state, sd = rollout.rollout(models, datas, states, controls, nstep=sig[0])
+            # as ride.execute: rows after a MuJoCo reset (divergence) become NaN, so they fail
+            out.extend((it, ride.mark_stopped(it[2], st, s)) for it, st, s in zip(items, state, sd))
         return out
 
     def finish(stepped, extra):
