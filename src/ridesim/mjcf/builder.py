@@ -19,6 +19,7 @@ Layout of the generated model (names fixed by DESIGN.md section 2):
 """
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass, field
 
 import mujoco
@@ -433,8 +434,23 @@ def build(vehicle: Vehicle, preloads: Preloads | None = None, road=None):
     return b.build(), b
 
 
+_COUPLINGS: dict[str, flexbody.ModalCoupling] = {}
+
+
 def modal_coupling(vehicle: Vehicle) -> flexbody.ModalCoupling:
-    """Tune the lump couplings on the body-only model's mass matrix (from MuJoCo)."""
+    """Tune the lump couplings on the body-only model's mass matrix (from MuJoCo).
+
+    Cached per process on what the body model depends on (body data, sensors, wheel
+    centres), so DP perturbations of a study share one coupling.
+    """
+    key = json.dumps([vehicle.body, vehicle.sensors,
+                      [vehicle.axle(a).hardpoints["wheel_centre"] for a in ("front", "rear")]], sort_keys=True)
+    if key not in _COUPLINGS:
+        _COUPLINGS[key] = _tune_coupling(vehicle)
+    return _COUPLINGS[key]
+
+
+def _tune_coupling(vehicle: Vehicle) -> flexbody.ModalCoupling:
     spec, b = build_body_only(vehicle)
     model = spec.compile()
     data = mujoco.MjData(model)
