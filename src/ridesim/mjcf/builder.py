@@ -152,12 +152,7 @@ class _Builder:
             for corner, axle_name, sign in CORNERS:
                 axle = self.v.axle(axle_name)
                 mount = self.lump_bodies[f"{axle_name}_{'left' if sign < 0 else 'right'}_mount"]
-                if axle.template.name == "mcpherson":
-                    self._mcpherson(mount, corner, axle, sign)
-                elif axle.template.name == "five_link":
-                    self._five_link(mount, corner, axle, sign)
-                else:
-                    raise ValueError(f"no MJCF builder for suspension {axle.template.name!r}")
+                self.corner(mount, corner, axle, sign)
             self._speed_actuator()
         self._sensors()
         s.assets = dict(self.assets)
@@ -239,6 +234,13 @@ class _Builder:
 
     def _hp(self, axle: Axle, name: str, sign: float) -> np.ndarray:
         return si(mirror(axle.hardpoints[name], sign))
+
+    def corner(self, mount, c: str, axle: Axle, sign: float) -> None:
+        """One corner under its mount body, by the axle's suspension template."""
+        builders = {"mcpherson": self._mcpherson, "five_link": self._five_link}
+        if axle.template.name not in builders:
+            raise ValueError(f"no MJCF builder for suspension {axle.template.name!r}")
+        builders[axle.template.name](mount, c, axle, sign)
 
     def _mcpherson(self, mount, c: str, axle: Axle, sign: float):
         m = axle.masses

@@ -81,12 +81,7 @@ def build_quarter_car(vehicle: Vehicle, corner: str = "fr", sprung_kg: float | N
     mount = ch.add_body(name=f"lump_{lump.name}", pos=si(lump.pos_mm))
     mount.explicitinertial = True
     mount.mass, mount.ipos, mount.inertia = MOUNT_MASS_KG, [0.0, 0.0, 0.0], [1e-4, 1e-4, 1e-4]
-    if axle.template.name == "mcpherson":
-        b._mcpherson(mount, corner, axle, sign)
-    elif axle.template.name == "five_link":
-        b._five_link(mount, corner, axle, sign)
-    else:
-        raise ValueError(f"no MJCF builder for suspension {axle.template.name!r}")
+    b.corner(mount, corner, axle, sign)
     s.add_sensor(name="heave", type=mujoco.mjtSensor.mjSENS_JOINTPOS, objtype=mujoco.mjtObj.mjOBJ_JOINT,
                  objname="heave")
     s.add_sensor(name=f"wheel_pos_{corner}", type=mujoco.mjtSensor.mjSENS_FRAMEPOS,
