@@ -190,3 +190,21 @@ def test_builtin_file_marks_the_assumptions(exported_text):
     """The paper's values are kept; what the paper lacks is marked as ours."""
     assert exported_text.count("ASSUMPTION") >= 5
     assert "reconstructed" in exported_text
+
+
+def test_spring_free_length_gives_the_preload_and_round_trips(exported_text):
+    """preload = rate x (free length - installed length between the spring points)."""
+    from ridesim import vehicle as vmod
+
+    text = exported_text.replace("rate_n_per_mm = 24.0", "rate_n_per_mm = 24.0\nfree_length_mm = 500.0", 1)
+    v = vmod.parse(text, "t.toml")
+    hp = v.axle("rear").hardpoints
+    installed = ((hp["spring_upper"][0] - hp["spring_lower"][0]) ** 2 + (hp["spring_upper"][1] - hp["spring_lower"][1]) ** 2
+                 + (hp["spring_upper"][2] - hp["spring_lower"][2]) ** 2) ** 0.5
+    assert abs(v.axle("rear").spring.preload_n - 24.0 * (500.0 - installed)) < 1e-9
+    again = vmod.parse(v.to_toml(), "again.toml")
+    assert again.axle("rear").spring == v.axle("rear").spring
+    with pytest.raises(vmod.VehicleError, match=r"free_length_mm.*installed length"):
+        vmod.parse(text.replace("free_length_mm = 500.0", "free_length_mm = 100.0"), "short.toml")
+    with pytest.raises(vmod.VehicleError, match="both preload_n and free_length_mm"):
+        vmod.parse(text.replace("free_length_mm = 500.0", "free_length_mm = 500.0\npreload_n = 10.0"), "both.toml")

@@ -38,9 +38,15 @@ class VehicleError(UserError):
 
 @dataclass(frozen=True)
 class Spring:
+    """Linear coil spring and damper. The preload at design is given (``preload_n``),
+    follows from a free length (``free_length_mm``, then preload = rate x (free - installed
+    length between the template's spring points)), or, with neither, is solved so that
+    the wheel sits at zero stroke under the static load."""
+
     rate_n_per_mm: float
     damping_ns_per_m: float
-    preload_n: float | None = None  # None: set so the wheel sits at zero stroke statically
+    preload_n: float | None = None
+    free_length_mm: float | None = None
 
 
 @dataclass(frozen=True)
@@ -123,7 +129,9 @@ class Vehicle:
             tg = {"travel_mm": list(ax.targets.travel_mm)}
             tg.update({f"{k}_{_FR_UNIT[k]}": list(v) for k, v in ax.targets.curves.items()})
             spring = {"rate_n_per_mm": ax.spring.rate_n_per_mm, "damping_ns_per_m": ax.spring.damping_ns_per_m}
-            if ax.spring.preload_n is not None:
+            if ax.spring.free_length_mm is not None:
+                spring["free_length_mm"] = ax.spring.free_length_mm
+            elif ax.spring.preload_n is not None:
                 spring["preload_n"] = ax.spring.preload_n
             out["axles"][pos] = {
                 "suspension": ax.template.name,
@@ -314,12 +322,7 @@ def _axle(rd: _Reader, d: Any, path: str, position: str) -> Axle:
             masses[k] = rd.vector(m_doc, k, f"{path}.masses", positive=True)
         else:
             masses[k] = rd.number(m_doc, k, f"{path}.masses", lo=0.0, hi=1000.0, strict_lo=True)
-    s_doc = rd.table(d["spring"], f"{path}.spring", ("rate_n_per_mm", "damping_ns_per_m"), ("preload_n",))
-    spring = Spring(
-        rd.number(s_doc, "rate_n_per_mm", f"{path}.spring", lo=0.0, hi=1e4, strict_lo=True),
-        rd.number(s_doc, "damping_ns_per_m", f"{path}.spring", lo=0.0, hi=1e6),
-        rd.number(s_doc, "preload_n", f"{path}.spring", lo=0.0, hi=1e6) if "preload_n" in s_doc else None,
-    )
+    spring = _spring(rd, d["spring"], f"{path}.spring", tpl, hps)
     t_doc = rd.table(d["tyre"], f"{path}.tyre", ("free_radius_mm", "stiffness_n_per_mm", "damping_ns_per_m",
                                                 "width_mm"))
     tp = f"{path}.tyre"
@@ -332,6 +335,23 @@ def _axle(rd: _Reader, d: Any, path: str, position: str) -> Axle:
     ax_frs = SDF_NAMES if tpl.steering_axis is not None else SDF_NAMES[:3]
     targets = _targets(rd, d["targets"], f"{path}.targets", ax_frs)
     return Axle(position, tpl, hps, toe, camber, dp_set, masses, spring, tyre, targets)
+
+
+def _spring(rd: _Reader, d: Any, path: str, tpl: Template, hps: dict) -> Spring:
+    rd.table(d, path, ("rate_n_per_mm", "damping_ns_per_m"), ("preload_n", "free_length_mm"))
+    rate = rd.number(d, "rate_n_per_mm", path, lo=0.0, hi=1e4, strict_lo=True)
+    damping = rd.number(d, "damping_ns_per_m", path, lo=0.0, hi=1e6)
+    if "preload_n" in d and "free_length_mm" in d:
+        raise VehicleError(f"{rd.origin}: {path}: both preload_n and free_length_mm given; expected at most one")
+    if "free_length_mm" in d:
+        free = rd.number(d, "free_length_mm", path, lo=1.0, hi=5000.0)
+        installed = float(np.linalg.norm(np.subtract(*(hps[p] for p in tpl.spring_points))))
+        if free < installed:
+            raise rd.fail(f"{path}.free_length_mm", free, f"at least the installed length {installed:.1f} mm "
+                          "(the spring would pull at design)")
+        return Spring(rate, damping, rate * (free - installed), free)
+    preload = rd.number(d, "preload_n", path, lo=0.0, hi=1e6) if "preload_n" in d else None
+    return Spring(rate, damping, preload)
 
 
 def _targets(rd: _Reader, d: Any, path: str, frs: tuple[str, ...]) -> Targets:
