@@ -284,6 +284,7 @@ def cmd_simulate(args) -> int:
     for fig in (args.plot, args.envelope_plot):
         if fig:
             files.check_figure_path(fig)  # before anything is written
+    files.check_writable(args.output, args.csv, args.plot, args.envelope_plot)
     result = ride.simulate(v, spec)
     result.save(args.output)
     if args.envelope_plot:

@@ -16,8 +16,13 @@ def atomic_path(path: str | Path, suffix: str | None = None) -> Iterator[Path]:
     ``suffix`` defaults to the target's own (so writers that pick a format from it work).
     """
     target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=suffix or target.suffix, dir=target.parent)
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=suffix or target.suffix, dir=target.parent)
+    except OSError as err:
+        from ridesim.errors import UserError
+
+        raise UserError(f"{target}: cannot write here ({err.strerror})") from None
     os.close(fd)
     umask = os.umask(0)
     os.umask(umask)
@@ -28,6 +33,20 @@ def atomic_path(path: str | Path, suffix: str | None = None) -> Iterator[Path]:
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def check_writable(*paths) -> None:
+    """Refuse (UserError), before any work, an output whose folder cannot be written."""
+    from ridesim.errors import UserError
+
+    for path in paths:
+        if not path:
+            continue
+        folder = Path(path).resolve().parent
+        while not folder.exists():
+            folder = folder.parent
+        if not folder.is_dir() or not os.access(folder, os.W_OK | os.X_OK):
+            raise UserError(f"{path}: cannot write here ({folder} is not a writable folder)")
 
 
 def write_text(path: str | Path, text: str) -> None:
