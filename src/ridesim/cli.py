@@ -112,7 +112,10 @@ def cmd_vehicle(args) -> int:
         files.write_text(args.file, vehicle.export_text(v))
         print(f"wrote {args.file} ({v.name})", file=sys.stderr)
         return 0
+    from ridesim.mjcf import vehicle_model
+
     v = vehicle.load(args.file)
+    vehicle_model.check(v)
     print(f"{args.file}: OK: vehicle {v.name!r}, front {v.axle('front').template.title}, "
           f"rear {v.axle('rear').template.title}")
     return 0

@@ -113,6 +113,7 @@ class Vehicle:
     axles: dict[str, Axle]
     sensors: dict[str, tuple[float, float, float]]
     source: str = field(default="", compare=False)  # TOML text it was read from, if any
+    origin: str = field(default="<vehicle>", compare=False)  # where it came from, for messages
 
     def axle(self, position: str) -> Axle:
         return self.axles[position]
@@ -273,7 +274,7 @@ def parse(text: str, origin: str = "<vehicle>") -> Vehicle:
     axles = {pos: _axle(rd, axles_doc[pos], f"axles.{pos}", pos) for pos in ("front", "rear")}
     sens = rd.table(doc["sensors"], "sensors", tuple(f"{s}_mm" for s in SENSOR_NAMES))
     sensors = {s: rd.vector(sens, f"{s}_mm", "sensors") for s in SENSOR_NAMES}
-    vehicle = Vehicle(name.strip(), body, axles, sensors, source=text)
+    vehicle = Vehicle(name.strip(), body, axles, sensors, source=text, origin=origin)
     _check_assembly(origin, vehicle)
     return vehicle
 

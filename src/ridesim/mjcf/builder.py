@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
+from ridesim.errors import UserError
 from ridesim.mjcf import flexbody, meshes
 from ridesim.vehicle import Axle, Vehicle, si
 
@@ -88,7 +89,8 @@ def _core_inertial(vehicle: Vehicle, lumps: list[flexbody.Lump]):
     p_l = np.array([si(l.pos_mm) for l in lumps])
     m0 = m_tot - m_l.sum()
     if m0 <= 0.1 * m_tot:
-        raise ValueError("the body lumps take more than 90 % of the body mass")
+        raise UserError(f"{vehicle.origin}: body.mass_kg: found {m_tot:g} kg, expected more than "
+                        f"{m_l.sum() / 0.9:.0f} kg (the body's lumped masses alone are {m_l.sum():.0f} kg)")
     c0 = (m_tot * cg - m_l @ p_l) / m0
     i0 = i_tot.copy()
     for m, p in zip(np.append(m_l, m0), np.vstack([p_l, c0])):
@@ -96,7 +98,8 @@ def _core_inertial(vehicle: Vehicle, lumps: list[flexbody.Lump]):
         i0 -= m * (d @ d * np.eye(3) - np.outer(d, d))
     i0 = 0.5 * (i0 + i0.T)
     if np.min(np.linalg.eigvalsh(i0)) <= 0:
-        raise ValueError("body inertia too small for the lump layout (the core inertia would be negative)")
+        raise UserError(f"{vehicle.origin}: body.inertia_kgm2: found {list(b['inertia_kgm2'])}, expected more than "
+                        "the lumped masses (mounts, seats, sensors) give about the CG; check it and sensors.*_mm")
     return m0, c0, i0
 
 

@@ -43,7 +43,7 @@ def corner_loads(vehicle: Vehicle) -> dict[str, float]:
     m_tot = mb + 2 * muf + 2 * mur
     x_cg = (mb * vehicle.body["cg_mm"][0] + 2 * muf * xf + 2 * mur * xr) / m_tot
     if not xf < x_cg < xr:
-        raise StaticsError(f"body.cg_mm: the vehicle's CG (x = {x_cg:.0f} mm) must lie between the axles "
+        raise StaticsError(f"{vehicle.origin}: body.cg_mm: the vehicle's CG (x = {x_cg:.0f} mm) must lie between the axles "
                            f"({xf:.0f}..{xr:.0f} mm) for the car to stand on four wheels")
     w = m_tot * builder.GRAVITY
     front = 0.5 * w * (xr - x_cg) / (xr - xf)
@@ -62,21 +62,21 @@ def first_estimate(vehicle: Vehicle) -> builder.Preloads:
             mr = float(corner.curves(np.zeros(1))["motion_ratio"][0])
             corner.solve(study_travel(axle))
         except AssemblyError as e:
-            raise StaticsError(f"axles.{axle_name}.hardpoints: {e}") from None
+            raise StaticsError(f"{vehicle.origin}: axles.{axle_name}.hardpoints: {e}") from None
         if mr <= 0.05:
-            raise StaticsError(f"axles.{axle_name}: the spring barely moves with the wheel (motion ratio {mr:.3f}); "
+            raise StaticsError(f"{vehicle.origin}: axles.{axle_name}: the spring barely moves with the wheel (motion ratio {mr:.3f}); "
                                "expected a spring that is compressed in bump")
         f = (loads[c] - builder.GRAVITY * unsprung_kg(vehicle, axle_name)) / mr
         if f <= 0:
-            raise StaticsError(f"axles.{axle_name}.masses: the unsprung mass outweighs the corner load")
+            raise StaticsError(f"{vehicle.origin}: axles.{axle_name}.masses: the unsprung mass outweighs the corner load")
         given = axle.spring.preload_n
         if given is not None:
             wheel_rate = axle.spring.rate_n_per_mm * mr**2
-            stroke = (f - given) / (axle.spring.rate_n_per_mm * mr) / mr
+            stroke = (f - given) / (axle.spring.rate_n_per_mm * mr)  # spring deficit / k = MR x stroke
             lo, hi = axle.targets.travel_mm[0], axle.targets.travel_mm[-1]
             if not lo <= stroke <= hi:
                 raise StaticsError(
-                    f"axles.{axle_name}.spring.preload_n: found {given:g} N, the static load needs about {f:.0f} N; "
+                    f"{vehicle.origin}: axles.{axle_name}.spring: preload_n {given:g} N found, the static load needs about {f:.0f} N; "
                     f"the wheel would sit at {stroke:+.0f} mm (wheel rate {wheel_rate:.1f} N/mm), outside the "
                     f"travel {lo:g}..{hi:g} mm; expected a preload that carries the load within the travel")
             f = given

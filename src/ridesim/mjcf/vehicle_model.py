@@ -9,7 +9,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from ridesim.mjcf import builder, statics
+from ridesim.mjcf import builder, flexbody, statics
 from ridesim.vehicle import Vehicle
 
 KEY_SETTLED = "settled"
@@ -54,6 +54,13 @@ class VehicleModel:
             "cg_height_mm": float(1e3 * data.subtree_com[chassis][2]),
             "timestep_s": float(m.opt.timestep),
         }
+
+
+def check(vehicle: Vehicle) -> None:
+    """What a vehicle file must allow before any model is built: a body that the lumps fit
+    in, a car that stands on four wheels, springs that carry it within the travel."""
+    builder._core_inertial(vehicle, flexbody.layout(vehicle))
+    statics.first_estimate(vehicle)
 
 
 def build_vehicle_model(vehicle: Vehicle, road=None, equilibrium: statics.Equilibrium | None = None) -> VehicleModel:
