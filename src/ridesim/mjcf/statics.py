@@ -76,7 +76,7 @@ def first_estimate(vehicle: Vehicle) -> builder.Preloads:
             lo, hi = axle.targets.travel_mm[0], axle.targets.travel_mm[-1]
             if not lo <= stroke <= hi:
                 raise StaticsError(
-                    f"{vehicle.origin}: axles.{axle_name}.spring: preload_n {given:g} N found, the static load needs about {f:.0f} N; "
+                    f"{vehicle.origin}: axles.{axle_name}.spring.preload_n: found {given:g} N, the static load needs about {f:.0f} N; "
                     f"the wheel would sit at {stroke:+.0f} mm (wheel rate {wheel_rate:.1f} N/mm), outside the "
                     f"travel {lo:g}..{hi:g} mm; expected a preload that carries the load within the travel")
             f = given
