@@ -20,23 +20,22 @@ def _vehicle(args):
     return vehicle.load(args.vehicle)
 
 
+MAX_TRAVEL_POINTS = 10000
+
+
 def _travel(spec: str) -> np.ndarray:
     try:
         lo, hi, n = spec.split(":")
         lo, hi, n = float(lo), float(hi), int(n)
     except ValueError:
         raise UserError(f"--travel: found {spec!r}, expected MIN:MAX:N in mm, e.g. -80:80:41") from None
-    if not (np.isfinite(lo) and np.isfinite(hi)) or hi <= lo or n < 2:
-        raise UserError(f"--travel: found {spec!r}, expected MIN < MAX and N >= 2")
+    if not (np.isfinite(lo) and np.isfinite(hi)) or hi <= lo or not 2 <= n <= MAX_TRAVEL_POINTS:
+        raise UserError(f"--travel: found {spec!r}, expected MIN < MAX and 2 <= N <= {MAX_TRAVEL_POINTS}")
     return np.linspace(lo, hi, n)
 
 
 def _emit_json(obj) -> None:
     sys.stdout.write(json.dumps(obj, allow_nan=False) + "\n")
-
-
-def _nullable(x: float):
-    return None if not np.isfinite(x) else float(x)
 
 
 # --- commands --------------------------------------------------------------------------
@@ -167,6 +166,7 @@ def cmd_modal(args) -> int:
 def cmd_design_matrix(args) -> int:
     from ridesim import design, design_report, files
 
+    _only_for_kind(args)
     if args.kind == "ride":
         return _cmd_ride_matrix(args)
     ax = _vehicle(args).axle(args.axle)
@@ -176,7 +176,8 @@ def cmd_design_matrix(args) -> int:
     if args.step is not None and args.method != "fd":
         raise UserError("--step applies to --method fd only (the ift method is exact)")
     dps = design.axle_dps(ax, args.dp_set)
-    dm = design.sdf_design_matrix(ax, args.method, step, dps)
+    files.check_writable(args.output, args.plot, args.sensitivities)
+    dm = design.sdf_design_matrix(ax, args.method or "ift", step, dps)
     cl, dom = design.classify(dm), design.dominant_dps(dm)
     if args.output:
         files.write_text(args.output, dm.to_csv())
@@ -194,9 +195,21 @@ def cmd_design_matrix(args) -> int:
     return 0
 
 
+_RIDE_ONLY = ("dps", "road", "speed", "duration", "executor", "workers", "store")
+_SDF_ONLY = ("method", "step_check", "sensitivities")
+
+
+def _only_for_kind(args) -> None:
+    """An option that does not apply to the chosen --kind is a mistake, not something to ignore."""
+    wrong = _SDF_ONLY if args.kind == "ride" else _RIDE_ONLY
+    for name in wrong:
+        if getattr(args, name) not in (None, False):
+            raise UserError(f"--{name.replace('_', '-')} does not apply to --kind {args.kind}")
+
+
 def _cmd_ride_matrix(args) -> int:
     """`design-matrix --kind ride`: Eq. 11 from perturbed ride runs (design_ride)."""
-    from ridesim import design_report, design_ride, files, sweep
+    from ridesim import design_report, design_ride, files, roads, sweep
     from ridesim.axiomatic import classify, dominant_dps, matrix_type
     from ridesim.ride import RunSpec
 
@@ -204,10 +217,14 @@ def _cmd_ride_matrix(args) -> int:
     step = design_ride.DEFAULT_STEP_MM if args.step is None else args.step
     if not (np.isfinite(step) and step > 0):
         raise UserError(f"--step: found {args.step}, expected a positive step in mm (e.g. 1)")
-    spec = RunSpec(road=args.road, speed_kph=args.speed, duration_s=args.duration)
+    road = args.road or "bar"
+    road = roads.load_road_file(road) if road.endswith(".toml") else road
+    roads.road_from_spec(road)  # a bad road is one error now, not a failed row per run
+    spec = RunSpec(road=road, speed_kph=args.speed or 40.0, duration_s=args.duration or 3.0)
+    files.check_writable(args.output, args.plot, args.store and f"{args.store}/x")
     dps = design_ride.select_dps(v.axle(args.axle), design_ride.parse_dp_numbers(args.dps), args.dp_set)
     store = sweep.Store(args.store) if args.store else None
-    dm = design_ride.ride_matrix(v, args.axle, step, spec, dps, args.executor, args.workers, store)
+    dm = design_ride.ride_matrix(v, args.axle, step, spec, dps, args.executor or "processes", args.workers, store)
     cl, dom = classify(dm), dominant_dps(dm)
     if args.output:
         files.write_text(args.output, dm.to_csv())
@@ -288,6 +305,8 @@ def cmd_simulate(args) -> int:
         if fig:
             files.check_figure_path(fig)  # before anything is written
     files.check_writable(args.output, args.csv, args.plot, args.envelope_plot)
+    if not str(args.output).endswith(".npz"):
+        raise UserError(f"-o {args.output}: a saved run is an .npz file; expected a name ending in .npz")
     result = ride.simulate(v, spec)
     result.save(args.output)
     if args.envelope_plot:
@@ -425,7 +444,7 @@ def build_parser() -> argparse.ArgumentParser:
                      help="sdf: performance indices of the SDFs (Eq. 6); ride: mean RMSI per position from "
                      "perturbed ride runs (Eq. 11, central differences)")
     dmx.add_argument("--axle", choices=("front", "rear"), default="front")
-    dmx.add_argument("--method", choices=("ift", "fd"), default="ift",
+    dmx.add_argument("--method", choices=("ift", "fd"), default=None,
                      help="ift: exact implicit-function derivative (default); fd: central differences")
     dmx.add_argument("--step", type=float, default=None, metavar="MM",
                      help="finite-difference step, mm (default 0.05)")
@@ -438,10 +457,11 @@ def build_parser() -> argparse.ArgumentParser:
     dmx.add_argument("--json", action="store_true", help='print {"frs", "dps", "matrix"} on stdout')
     dmr = dmx.add_argument_group("ride matrix (--kind ride; --step defaults to 1 mm, --method does not apply)")
     dmr.add_argument("--dps", default=None, metavar="LIST", help="only these DPs, e.g. 9,12,21 or 1-6 (default all)")
-    dmr.add_argument("--road", default="bar", help="road spec of the runs (default: the paper's bar)")
-    dmr.add_argument("--speed", type=float, default=40.0, metavar="KPH")
-    dmr.add_argument("--duration", type=float, default=3.0, metavar="S")
-    dmr.add_argument("--executor", choices=("serial", "threads", "processes", "dask"), default="processes")
+    dmr.add_argument("--road", default=None, help="road spec or .toml file of the runs (default: the paper's bar)")
+    dmr.add_argument("--speed", type=float, default=None, metavar="KPH", help="default 40")
+    dmr.add_argument("--duration", type=float, default=None, metavar="S", help="default 3")
+    dmr.add_argument("--executor", choices=("serial", "threads", "processes", "dask"), default=None,
+                     help="default processes")
     dmr.add_argument("--workers", type=int, default=None, metavar="N", help="default: CPU cores")
     dmr.add_argument("--store", default=None, metavar="DIR", help="result store (finished runs are reused)")
 
@@ -460,14 +480,7 @@ def build_parser() -> argparse.ArgumentParser:
     ds.add_argument("--json", action="store_true")
 
     sm = add("simulate", cmd_simulate, "ride run (default: the paper's 10 x 10 mm bar at 40 km/h) and comfort metrics")
-    sm.add_argument("--road", default="bar", help="road spec, e.g. bar, bar:height_mm=10,length_mm=10, "
-                    "haversine:height_mm=20,length_mm=300, iso8608:class=C,seed=1, csv:path=road.csv, "
-                    "or a TOML file with a [road] table")
-    sm.add_argument("--speed", type=float, default=40.0, metavar="KPH")
-    sm.add_argument("--duration", type=float, default=3.0, metavar="S")
-    sm.add_argument("--tyre", choices=("envelope", "point"), default="envelope",
-                    help="tandem-cam enveloping tyre (default) or a point follower")
-    sm.add_argument("--timestep", type=float, default=0.0005, metavar="S")
+    _add_run_options(sm)
     sm.add_argument("-o", "--output", default="ridesim_run.npz", metavar="FILE.npz", help="saved run")
     sm.add_argument("--csv", metavar="FILE.csv", help="summary table as CSV")
     sm.add_argument("--plot", metavar="FILE.png", help="time histories and RMSI(t)")

@@ -61,11 +61,6 @@ def fr_labels(frs) -> tuple[str, ...]:
     return tuple(f"FR{i + 1} {fr}" for i, fr in enumerate(frs))
 
 
-def fr_name(label: str) -> str:
-    """'FR3 wheelbase_change' -> 'wheelbase_change'."""
-    return label.split(" ", 1)[1] if " " in label else label
-
-
 def hardpoint_tangents(coords, names) -> dict[str, np.ndarray]:
     """Unit tangents of hardpoint coordinates, one direction per (name, coordinate index).
 

@@ -55,10 +55,11 @@ import numpy as np
 from ridesim import ride_matrix as rmx
 from ridesim import sweep
 from ridesim.design_matrix import DP, DesignMatrix, axle_dps, fr_labels, moved_hardpoints
+from ridesim.design_sequential import DEFAULT_LIMIT_MM
 from ridesim.errors import UserError
 from ridesim.kinematics import AssemblyError
 from ridesim.performance import performance_index
-from ridesim.ride import POSITIONS, RunSpec
+from ridesim.ride import POSITIONS
 from ridesim.vehicle import Vehicle
 
 RIDE_FRS = fr_labels(POSITIONS)
@@ -67,7 +68,6 @@ RIDE_SENSITIVE = 0.1  # A: some |A_ride| >= 0.1 of its row max
 SDF_SENSITIVE = 0.1  # B: some |A_sdf| >= 0.1 of its row max
 SDF_TOLERANCE = 0.05  # axiom 2 may make an axle's sum of SDF indices at most 5 % worse than axiom 1
 SDF_FLOOR = 1e-6  # ... plus this absolute allowance
-DEFAULT_LIMIT_MM = 20.0
 AXIOM2_ITER = 2
 OBJECTIVES = ("mean",) + tuple(POSITIONS)
 MARKS = ("A", "B", "C", "")
@@ -75,14 +75,6 @@ MARKS = ("A", "B", "C", "")
 
 def log(msg: str) -> None:
     print(msg, file=sys.stderr, flush=True)
-
-
-def _spec_dict(spec) -> dict:
-    if spec is None:
-        return RunSpec().as_dict()
-    if isinstance(spec, dict):
-        return RunSpec(**spec).as_dict()
-    return spec.as_dict()
 
 
 def select_dps(axle, numbers=None, dp_set: str | None = None) -> tuple[DP, ...]:
@@ -380,7 +372,7 @@ class VehicleAxiom2Problem(Axiom2Problem):
             raise UserError(f"SDF tolerance: found {sdf_tol}, expected a number >= 0")
         self.start, self.design, self.dps = start, design, list(dps)
         self.labels = tuple(d.label for d in self.dps)
-        self.run = _spec_dict(spec)
+        self.run = rmx.run_dict(spec)
         self.executor, self.workers, self.store, self.progress = executor, workers, store, progress
         self.sdf_tol = sdf_tol
         offset = np.array([start.axle(d.axle).hardpoints[d.dp.hardpoint][d.dp.coord]
@@ -702,7 +694,7 @@ def ride_study(vehicle: Vehicle, spec=None, step_mm: float = DEFAULT_STEP_MM, dp
     objective_weights(objective)  # fail early on a bad name
     t0 = time.perf_counter()
     timings = {}
-    run = _spec_dict(spec)
+    run = rmx.run_dict(spec)
     log("ride study: axiom 1 (SDF sequential design of each axle)")
     studies = {a: design.sdf_study(vehicle.axle(a), groups, limit_mm=limit_mm) for a in ("front", "rear")}
     axiom1 = axiom_vehicles(vehicle, studies)

@@ -13,7 +13,7 @@ any executor of :mod:`ridesim.sweep`; the unperturbed car is one more run (the F
     tasks, assemble = ride_design_tasks(vehicle, "front", 1.0)
     dm = assemble(sweep.run_tasks(tasks, "processes"))      # a DesignMatrix, kind "ride"
 
-or simply ``ride_design_matrix(vehicle, "front")``.
+(``design_ride.ride_matrix`` / ``ride_matrices`` do this for one or both axles.)
 """
 from __future__ import annotations
 
@@ -38,7 +38,8 @@ class RidePlan(NamedTuple):
     assemble: Callable[[list[dict]], DesignMatrix]
 
 
-def _run_dict(spec) -> dict:
+def run_dict(spec) -> dict:
+    """RunSpec fields of a spec given as None (the default), a dict or a RunSpec."""
     from ridesim.ride import RunSpec
 
     if spec is None:
@@ -61,7 +62,7 @@ def ride_design_tasks(vehicle: Vehicle, axle: str, step_mm: float = DEFAULT_STEP
         raise UserError(f"ride design matrix step: found {step_mm}, expected a positive step in mm")
     ax = vehicle.axle(axle)
     dps: tuple[DP, ...] = axle_dps(ax, dp_set) if dps is None else tuple(dps)
-    run = _run_dict(spec)
+    run = run_dict(spec)
     ref = vehicle.to_toml()
     centre = sweep.Task(ref, run, None, {"axle": axle, "dp": "", "delta_mm": 0.0})
     tasks = [centre]
@@ -96,24 +97,3 @@ def ride_design_tasks(vehicle: Vehicle, axle: str, step_mm: float = DEFAULT_STEP
 
     return RidePlan(tasks, assemble)
 
-
-def ride_design_matrix(vehicle: Vehicle, axle: str, step_mm: float = DEFAULT_STEP_MM, spec=None,
-                       dp_set: str | None = None, executor: str = "processes", workers: int | None = None,
-                       store: sweep.Store | None = None, scheduler: str | None = None,
-                       progress: bool = True) -> DesignMatrix:
-    """Run the perturbations through an executor and assemble the ride design matrix."""
-    plan = ride_design_tasks(vehicle, axle, step_mm, spec, dp_set)
-    results = sweep.run_tasks(plan.tasks, executor, workers, store, scheduler, progress,
-                              label=f"ride matrix {axle}")
-    return plan.assemble(results)
-
-
-def ride_design_matrices(vehicle: Vehicle, axles=("front", "rear"), step_mm: float = DEFAULT_STEP_MM, spec=None,
-                         dp_set: str | None = None, executor: str = "processes", workers: int | None = None,
-                         store: sweep.Store | None = None, scheduler: str | None = None,
-                         progress: bool = True) -> dict[str, DesignMatrix]:
-    """Both axles' matrices from one pool of runs (the unperturbed car runs once)."""
-    plans = {a: ride_design_tasks(vehicle, a, step_mm, spec, dp_set) for a in axles}
-    tasks = [t for p in plans.values() for t in p.tasks]
-    results = sweep.run_tasks(tasks, executor, workers, store, scheduler, progress, label="ride matrix")
-    return {a: p.assemble(results) for a, p in plans.items()}

@@ -311,6 +311,8 @@ class CsvProfile(Road):
         path = Path(self.path)
         object.__setattr__(self, "path", path)
         header, rows = None, []
+        if not path.is_file():
+            raise RoadError(f"{path}: road profile not found (expected a CSV file with columns x_m,h_left_m,h_right_m)")
         with path.open(newline="", encoding="utf-8-sig") as stream:
             for line_no, fields in enumerate(csv.reader(stream), start=1):
                 fields = [f.strip() for f in fields]

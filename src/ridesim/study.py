@@ -445,7 +445,9 @@ def _base_run(d: dict | None, where: str, folder: Path | None = None) -> dict:
         path = Path(road.strip())
         d["road"] = roads.load_road_file(path if path.is_absolute() or folder is None else folder / path)
     try:
-        return RunSpec(**d).as_dict()
+        spec = RunSpec(**d)
+        roads.road_from_spec(spec.road)  # a bad road is one error now, not a failed row per point
+        return spec.as_dict()
     except (TypeError, ValueError) as e:
         raise StudyError(f"{where}: {e}") from None
 

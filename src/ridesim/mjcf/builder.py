@@ -33,7 +33,7 @@ CORNERS = (("fl", "front", -1.0), ("fr", "front", 1.0), ("rl", "rear", -1.0), ("
 TIMESTEP_S = 0.0005
 GRAVITY = 9.81
 STRUT_ROD_FRACTION = 0.1  # of the front carrier mass, carried by the strut rod (needs real mass)
-EQ_SOLREF = (0.001, 1.0)  # 1 ms time constant: implicitfast's floor of 2 steps at 0.5 ms
+EQ_SOLREF = (0.001, 1.0)  # 1 ms time constant: MuJoCo's floor of 2 steps at 0.5 ms
 EQ_SOLIMP = (0.9999, 0.9999, 0.001, 0.5, 2.0)
 SPEED_GAIN_N_PER_MPS = 20000.0
 SENSOR_POSITIONS = ("driver", "floor", "steering", "vip", "passenger")
@@ -55,17 +55,6 @@ class Preloads:
     """Spring preloads per corner (N, compression)."""
 
     spring_n: dict[str, float] = field(default_factory=dict)
-
-
-@dataclass
-class BuildInfo:
-    """What the builder decided that later stages need (names, lumps, couplings)."""
-
-    lumps: list[flexbody.Lump]
-    coupling: flexbody.ModalCoupling | None
-    chassis_pos: np.ndarray
-    chassis_quat: np.ndarray
-    preloads: Preloads
 
 
 def chassis_pose(vehicle: Vehicle) -> tuple[np.ndarray, np.ndarray]:
