@@ -26,7 +26,7 @@
     <geom name="road" size="200 10 0.1" type="plane" contype="0" conaffinity="0" material="asphalt"/>
     <site name="road_origin" size="0.01"/>
     <light name="sun" castshadow="false" pos="0 0 20" dir="0.282216 0.188144 -0.940721" type="directional"/>
-    <body name="chassis" pos="0 0 0.0559054" quat="0.999994 0 -0.00333328 0">
+    <body name="chassis" pos="0 0 0.0558926" quat="0.999994 0 -0.00333699 0">
       <inertial pos="3.01401 0.0207754 0.557299" quat="0.022045 0.723737 0.0117626 0.689623" mass="748" diaginertia="1124.03 1033.42 352.655"/>
       <joint name="chassis_free" type="free"/>
       <geom name="body_shell" pos="-2.57572e-14 0 -3.77476e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.75 0.12 0.1 0.2" mesh="body_shell"/>
@@ -372,7 +372,7 @@
       <joint joint="flex_steering" coef="-0.276772"/>
     </fixed>
     <fixed name="body_mode_9" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="2.43102e-17"/>
+      <joint joint="flex_front_left_mount" coef="-4.28828e-17"/>
       <joint joint="flex_rear_left_mount" coef="4.03285"/>
       <joint joint="flex_front_left_end" coef="-0.166635"/>
       <joint joint="flex_rear_left_end" coef="-0.873084"/>
@@ -389,8 +389,8 @@
       <joint joint="flex_steering" coef="-0.020378"/>
     </fixed>
     <fixed name="body_mode_10" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-7.57937e-17"/>
-      <joint joint="flex_rear_left_mount" coef="1.21524e-16"/>
+      <joint joint="flex_front_left_mount" coef="3.11562e-16"/>
+      <joint joint="flex_rear_left_mount" coef="-3.78769e-17"/>
       <joint joint="flex_front_left_end" coef="2.50754"/>
       <joint joint="flex_rear_left_end" coef="-1.10052"/>
       <joint joint="flex_front_right_mount" coef="0.0356599"/>
@@ -406,9 +406,9 @@
       <joint joint="flex_steering" coef="0.0484671"/>
     </fixed>
     <fixed name="body_mode_11" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-3.62798e-16"/>
-      <joint joint="flex_rear_left_mount" coef="-2.10856e-16"/>
-      <joint joint="flex_front_left_end" coef="1.62698e-16"/>
+      <joint joint="flex_front_left_mount" coef="-3.60924e-16"/>
+      <joint joint="flex_rear_left_mount" coef="-3.47432e-17"/>
+      <joint joint="flex_front_left_end" coef="-4.01569e-17"/>
       <joint joint="flex_rear_left_end" coef="1.65773"/>
       <joint joint="flex_front_right_mount" coef="0.210038"/>
       <joint joint="flex_rear_right_mount" coef="0.01639"/>
@@ -423,10 +423,10 @@
       <joint joint="flex_steering" coef="0.208169"/>
     </fixed>
     <fixed name="body_mode_12" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="3.48477e-16"/>
-      <joint joint="flex_rear_left_mount" coef="-9.07576e-17"/>
-      <joint joint="flex_front_left_end" coef="7.31524e-17"/>
-      <joint joint="flex_rear_left_end" coef="3.0816e-17"/>
+      <joint joint="flex_front_left_mount" coef="-2.09884e-17"/>
+      <joint joint="flex_rear_left_mount" coef="1.16743e-17"/>
+      <joint joint="flex_front_left_end" coef="-1.2068e-16"/>
+      <joint joint="flex_rear_left_end" coef="1.3049e-16"/>
       <joint joint="flex_front_right_mount" coef="1.65592"/>
       <joint joint="flex_rear_right_mount" coef="0.127511"/>
       <joint joint="flex_front_right_end" coef="-0.260802"/>
@@ -440,11 +440,11 @@
       <joint joint="flex_steering" coef="1.11751"/>
     </fixed>
     <fixed name="body_mode_13" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-7.35432e-17"/>
-      <joint joint="flex_rear_left_mount" coef="2.25099e-17"/>
-      <joint joint="flex_front_left_end" coef="7.44889e-17"/>
-      <joint joint="flex_rear_left_end" coef="-2.89396e-17"/>
-      <joint joint="flex_front_right_mount" coef="1.20775e-18"/>
+      <joint joint="flex_front_left_mount" coef="-1.62631e-16"/>
+      <joint joint="flex_rear_left_mount" coef="1.23777e-17"/>
+      <joint joint="flex_front_left_end" coef="-1.41231e-17"/>
+      <joint joint="flex_rear_left_end" coef="-9.84265e-18"/>
+      <joint joint="flex_front_right_mount" coef="1.09861e-16"/>
       <joint joint="flex_rear_right_mount" coef="0.00986544"/>
       <joint joint="flex_front_right_end" coef="-0.00799034"/>
       <joint joint="flex_rear_right_end" coef="-0.00122307"/>
@@ -457,38 +457,38 @@
       <joint joint="flex_steering" coef="3.02778"/>
     </fixed>
     <fixed name="body_mode_14" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-3.70726e-16"/>
-      <joint joint="flex_rear_left_mount" coef="-1.24642e-16"/>
-      <joint joint="flex_front_left_end" coef="7.15905e-17"/>
-      <joint joint="flex_rear_left_end" coef="-1.00517e-16"/>
-      <joint joint="flex_front_right_mount" coef="3.65855e-16"/>
-      <joint joint="flex_rear_right_mount" coef="-1.61513e-16"/>
-      <joint joint="flex_front_right_end" coef="-3.2206e-16"/>
-      <joint joint="flex_rear_right_end" coef="3.68185e-17"/>
+      <joint joint="flex_front_left_mount" coef="-3.47922e-16"/>
+      <joint joint="flex_rear_left_mount" coef="-4.95456e-17"/>
+      <joint joint="flex_front_left_end" coef="2.23644e-16"/>
+      <joint joint="flex_rear_left_end" coef="4.98458e-17"/>
+      <joint joint="flex_front_right_mount" coef="5.10003e-16"/>
+      <joint joint="flex_rear_right_mount" coef="-5.23695e-17"/>
+      <joint joint="flex_front_right_end" coef="-3.1662e-16"/>
+      <joint joint="flex_rear_right_end" coef="1.31653e-17"/>
       <joint joint="flex_engine" coef="4.20168"/>
       <joint joint="flex_driver" coef="2.45888"/>
       <joint joint="flex_passenger" coef="2.45888"/>
       <joint joint="flex_vip" coef="1.46316"/>
       <joint joint="flex_rear_left_seat" coef="1.46316"/>
-      <joint joint="flex_floor" coef="4.94928e-15"/>
-      <joint joint="flex_steering" coef="-5.49976e-15"/>
+      <joint joint="flex_floor" coef="1.66257e-14"/>
+      <joint joint="flex_steering" coef="-1.86573e-14"/>
     </fixed>
     <fixed name="body_mode_15" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="1.18239e-16"/>
-      <joint joint="flex_rear_left_mount" coef="4.13952e-17"/>
-      <joint joint="flex_front_left_end" coef="-5.92276e-17"/>
-      <joint joint="flex_rear_left_end" coef="-3.50332e-17"/>
-      <joint joint="flex_front_right_mount" coef="-2.00726e-16"/>
-      <joint joint="flex_rear_right_mount" coef="2.24608e-17"/>
-      <joint joint="flex_front_right_end" coef="-5.37259e-18"/>
-      <joint joint="flex_rear_right_end" coef="-1.51224e-16"/>
-      <joint joint="flex_engine" coef="2.96794e-16"/>
+      <joint joint="flex_front_left_mount" coef="1.58569e-16"/>
+      <joint joint="flex_rear_left_mount" coef="7.17968e-17"/>
+      <joint joint="flex_front_left_end" coef="-5.94596e-17"/>
+      <joint joint="flex_rear_left_end" coef="1.291e-17"/>
+      <joint joint="flex_front_right_mount" coef="-7.27112e-17"/>
+      <joint joint="flex_rear_right_mount" coef="1.89684e-17"/>
+      <joint joint="flex_front_right_end" coef="-1.72009e-17"/>
+      <joint joint="flex_rear_right_end" coef="1.35621e-17"/>
+      <joint joint="flex_engine" coef="1.75553e-16"/>
       <joint joint="flex_driver" coef="1.82987"/>
       <joint joint="flex_passenger" coef="1.82987"/>
       <joint joint="flex_vip" coef="-2.96407"/>
       <joint joint="flex_rear_left_seat" coef="-2.96407"/>
-      <joint joint="flex_floor" coef="-1.87361e-14"/>
-      <joint joint="flex_steering" coef="1.98222e-14"/>
+      <joint joint="flex_floor" coef="-3.02705e-14"/>
+      <joint joint="flex_steering" coef="3.33233e-14"/>
     </fixed>
     <spatial name="tie_rod_fl" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.41298">
       <site site="tie_rod_inner_fl"/>
@@ -639,6 +639,6 @@
   </sensor>
 
   <keyframe>
-    <key name="settled" qpos="0.000894309 -2.03735e-07 0.0500477 0.999991 -1.76397e-07 -0.00421804 6.04559e-09 0.000355495 1 8.79821e-06 -7.69601e-06 -9.12173e-07 -0.00011006 -0.00178493 0.000313651 0.000362727 -7.62947e-05 7.80601e-06 -0.000344955 1 4.57083e-06 6.27557e-05 5.10227e-05 -0.00164403 0.000746825 0.000851313 0.00041921 1 -1.33958e-05 -1.17078e-05 1.39903e-06 -0.000167408 0.00179295 -0.000477093 0.000345897 -7.34068e-05 -7.50278e-06 -0.00033188 1 -4.40027e-06 6.0383e-05 -4.90934e-05 0.00164877 0.000727352 0.000817573 0.00031937 -0.000255416 -0.000143422 -0.000133416 -0.00011301 -0.000130568 -0.000149763"/>
+    <key name="settled" qpos="0.000890668 -2.03761e-07 0.0500477 0.999991 -1.76395e-07 -0.00421804 6.05026e-09 0.000355495 1 8.79818e-06 -7.69598e-06 -9.12169e-07 -0.00011006 -0.00177751 0.00031365 0.000362727 -7.62939e-05 7.80594e-06 -0.000344952 1 4.57079e-06 6.27551e-05 5.10223e-05 -0.00163661 0.000746825 0.000851312 0.00041921 1 -1.33958e-05 -1.17078e-05 1.39903e-06 -0.000167407 0.00178554 -0.000477092 0.000345897 -7.34061e-05 -7.50271e-06 -0.000331877 1 -4.40022e-06 6.03824e-05 -4.9093e-05 0.00164135 0.000727352 0.000817573 0.00031937 -0.000255416 -0.000143422 -0.000133416 -0.00011301 -0.000130568 -0.000149763"/>
   </keyframe>
 </mujoco>

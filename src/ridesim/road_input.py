@@ -35,8 +35,8 @@ class RoadInput:
 def corner_offset_m(vehicle: Vehicle, corner: str) -> float:
     """How far behind the front contact point a corner's contact point is (m)."""
     axle = CORNER_TRACKS[corner][0]
-    xf = vehicle.axle("front").hardpoints["tyre_contact"][0]
-    return float(si(vehicle.axle(axle).hardpoints["tyre_contact"][0] - xf))
+    xf = vehicle.axle("front").design_contact_mm[0]
+    return float(si(vehicle.axle(axle).design_contact_mm[0] - xf))
 
 
 def effective_heights(vehicle: Vehicle, road: roads.Road, d: np.ndarray, model: str,

@@ -91,6 +91,12 @@ class Axle:
         """Design height of the wheel centre above the tyre contact point."""
         return self.hardpoints["wheel_centre"][2] - self.hardpoints["tyre_contact"][2]
 
+    @property
+    def design_contact_mm(self) -> np.ndarray:
+        """Contact centre at design: the lowest point of the wheel circle (DESIGN.md section 1)."""
+        c = self.corner()
+        return c.contact_centre(c.linkage.design_poses(np.zeros(1)), c.spin_axis0[None])[0]
+
     def corner(self) -> Corner:
         hp = {k: np.array(v) for k, v in self.hardpoints.items() if k != "tyre_contact"}
         return Corner(

@@ -59,8 +59,8 @@ class Preloads:
 
 def chassis_pose(vehicle: Vehicle) -> tuple[np.ndarray, np.ndarray]:
     """World position and quaternion of the body frame so the contact points touch z = 0."""
-    cf = si(vehicle.axle("front").hardpoints["tyre_contact"])
-    cr = si(vehicle.axle("rear").hardpoints["tyre_contact"])
+    cf = si(vehicle.axle("front").design_contact_mm)
+    cr = si(vehicle.axle("rear").design_contact_mm)
     alpha = np.arctan((cf[2] - cr[2]) / (cf[0] - cr[0]))  # small rotation about +Y
     quat = np.array([np.cos(alpha / 2), 0.0, np.sin(alpha / 2), 0.0])
     rot = np.zeros(9)
@@ -175,7 +175,7 @@ class _Builder:
         pos, quat = chassis_pose(self.v)
         rot = np.zeros(9)
         mujoco.mju_quat2Mat(rot, quat)
-        x0 = (rot.reshape(3, 3) @ si(self.v.axle("front").hardpoints["tyre_contact"]) + pos)[0]
+        x0 = (rot.reshape(3, 3) @ si(self.v.axle("front").design_contact_mm) + pos)[0]
         if isinstance(r, (roads.BarCleat, roads.HaversineBump)):
             size, z = [0.5 * r.length, 1.2, 0.5 * r.rise], 0.5 * r.rise
             self.spec.worldbody.add_geom(name="road_feature", type=mujoco.mjtGeom.mjGEOM_BOX, size=size,
@@ -337,9 +337,8 @@ class _Builder:
                        quat=q_spin, rgba=[0.08, 0.08, 0.08, 1], contype=0, conaffinity=0, group=1)
         self._rim(wheel, c, axle, a, q_spin)
         wheel.add_site(name=f"wheel_centre_{c}", size=[0.01] * 3)
-        down = np.array([0.0, 0.0, -1.0]) + a[2] * a
-        down /= np.linalg.norm(down)
-        car.add_site(name=f"contact_{c}", pos=si(corner.radius) * down, size=[0.01] * 3, rgba=[0.9, 0.2, 0.2, 1])
+        contact = mirror(axle.design_contact_mm, sign) - mirror(axle.hardpoints["wheel_centre"], sign)
+        car.add_site(name=f"contact_{c}", pos=si(contact), size=[0.01] * 3, rgba=[0.9, 0.2, 0.2, 1])
         # tyre: radial spring-damper from the contact point to the road under it (world Z);
         # ctrl = road height + (c/k) road velocity, so force = k (z_road - z + r_free - r_design)
         # + c (dz_road - dz), z = the design contact point; it can push but not pull (lift-off).

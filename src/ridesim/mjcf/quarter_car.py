@@ -64,11 +64,7 @@ def build_quarter_car(vehicle: Vehicle, corner: str = "fr", sprung_kg: float | N
         setattr(s.option, name, getattr(ref.option, name))
     b._road()
     # chassis: no pitch; the corner's design contact point on z = 0
-    a = builder.mirror(axle.corner().spin_axis0, sign)
-    down = np.array([0.0, 0.0, -1.0]) + a[2] * a
-    down /= np.linalg.norm(down)
-    contact = si(builder.mirror(axle.hardpoints["wheel_centre"], sign)) + si(axle.design_radius_mm) * down
-    z0 = -float(contact[2])
+    z0 = -float(si(axle.design_contact_mm)[2])
     ch = s.worldbody.add_body(name="chassis", pos=[0.0, 0.0, z0])
     ch.add_joint(name="heave", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1])
     ch.explicitinertial = True
