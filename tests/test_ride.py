@@ -406,8 +406,9 @@ def test_simulate_json_and_saved_run_contract(cli_runs):
 
 
 def test_accelerations_are_zero_at_rest(cli_runs):
-    """Flat road: the car rolls at constant speed from its settled state; with gravity
-    removed every position's acceleration is ~0 (9.81 m/s^2 if gravity were left in)."""
+    """Flat road: the car rolls at constant speed from its settled state, so every position's
+    acceleration is ~0: the start is a true equilibrium (no start-up transient) and the
+    saved accelerations carry no gravity or chassis-frame offset."""
     r, folder = cli_runs["flat"]
     obj = _payload(r)
     assert all(v < 1e-3 for v in obj["rmsi_mean"].values()), obj["rmsi_mean"]

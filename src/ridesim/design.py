@@ -10,8 +10,8 @@ One module per idea, collected here:
 * :mod:`ridesim.design_sequential` - sequential design (Eq. 9) with move limits and step control.
 * :mod:`ridesim.design_report` - text tables, JSON and figures of all of the above.
 
-:func:`sdf_study` runs the whole SDF chain for one axle and returns a :class:`Study`; a ride
-study will fill the same fields from a ride design matrix (Eq. 11) and a ride problem.
+:func:`sdf_study` runs the whole SDF chain for one axle and returns a :class:`Study`; the
+ride half (Eq. 11, Tables 15-18, axiom 2) is :mod:`ridesim.design_ride`.
 """
 from __future__ import annotations
 

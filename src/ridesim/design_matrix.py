@@ -3,7 +3,7 @@
 A :class:`DesignMatrix` is plain data (FR labels, DP labels, the matrix) whatever its kind,
 so the classification, sequence and report code (:mod:`ridesim.axiomatic`,
 :mod:`ridesim.design_sequential`, :mod:`ridesim.design_report`) take an SDF matrix (built
-here) and, later, a ride matrix (from perturbed ride runs) alike.
+here) and a ride matrix (from perturbed ride runs, :mod:`ridesim.ride_matrix`) alike.
 
 SDF matrix (Eq. 6): FR_i = the performance index I_i of Eq. 5 (dimensionless), DP_j = a
 hardpoint coordinate of the right corner (mm, the left corner mirrors it), so A is in 1/mm.

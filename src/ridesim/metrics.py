@@ -412,7 +412,9 @@ def summary(t, x, name: str | None = "Wk", window=None) -> dict:
         "rmsi_mean": rmsi_mean(t, x, window),
         "a_w": a_w,
         "vdv": vdv(t_w, y_w),
-        "mtvv": mtvv(t_w, y_w),
+        # running r.m.s. over the whole record (its last tau seconds include what came before
+        # the window), maximum taken inside the window
+        "mtvv": float(np.max(running_rms(t, y, None)[mask])),
         "crest_factor": crest_factor(t_w, y_w, None),
         "label": comfort_label(a_w),
     }

@@ -5,7 +5,7 @@ corner (links, joints, equalities, spring, damper, wheel, tyre actuator ``tyre_<
 built by the same builder code as the full car (``builder._Builder``); only the body is
 replaced: a rigid ``chassis`` on the vertical slide ``heave`` (no pitch, so the body frame
 is the hardpoint frame and the design contact point touches the road plane z = 0), with
-the corner's body-side mount welded to it. Solver settings are those of the full car.
+the corner's body-side mount a rigid child body of it. Solver settings are those of the full car.
 """
 from __future__ import annotations
 
