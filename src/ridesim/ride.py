@@ -21,7 +21,7 @@ from ridesim.errors import UserError
 from ridesim.files import atomic_path
 from ridesim.mjcf import builder, statics, vehicle_model
 from ridesim.road_input import road_input
-from ridesim.vehicle import Vehicle, si
+from ridesim.vehicle import Vehicle, si, to_mm
 
 POSITIONS = builder.SENSOR_POSITIONS
 TYRE_MODELS = ("envelope", "point")
@@ -236,7 +236,7 @@ def postprocess(prep: PreparedRun, sd: np.ndarray, vehicle: Vehicle) -> RunResul
     if runaway.any():
         i = int(np.argmax(runaway))
         cause = ("non-finite state (NaN, Inf or a huge acceleration)" if bad[i]
-                 else f"linkage closure error {viol[i] * 1e3:.1f} mm")
+                 else f"linkage closure error {to_mm(viol[i]):.1f} mm")
         raise RunError(f"run diverged at t = {t[i]:.4f} s: {cause}; try a smaller --timestep")
     v0 = {n: prep.initial_sensors[model.sensor(n).adr[0]: model.sensor(n).adr[0] + 3] for n in
           [f"vel_{p}" for p in POSITIONS] + [f"vel_wheel_{c}" for c, _, _ in builder.CORNERS]}
@@ -249,7 +249,7 @@ def postprocess(prep: PreparedRun, sd: np.ndarray, vehicle: Vehicle) -> RunResul
     for c, axle_name, sign in builder.CORNERS:
         loads[c] = _sensor(model, sd, f"tyre_load_{c}")[:, 0].copy()
         design_z = si(builder.mirror(vehicle.axle(axle_name).hardpoints["wheel_centre"], sign))[2]
-        strokes[c] = (_sensor(model, sd, f"wheel_pos_{c}")[:, 2] - design_z) * 1e3
+        strokes[c] = to_mm(_sensor(model, sd, f"wheel_pos_{c}")[:, 2] - design_z)
     return RunResult(spec, t, acc, (spec.settle_s, float(t[-1])), wheel, loads, strokes, float(viol.max()))
 
 

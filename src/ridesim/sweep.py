@@ -39,6 +39,7 @@ import numpy as np
 from ridesim import __version__
 from ridesim.errors import UserError
 from ridesim.files import write_text
+from ridesim.vehicle import to_mm
 
 EXECUTORS = ("serial", "threads", "processes", "dask")
 STALE_TEMP_S = 600.0  # a store's half-written temp file older than this is debris of a killed sweep
@@ -74,7 +75,7 @@ def outputs_of(result) -> dict[str, float]:
     for p, m in result.comfort().items():
         for k in ("a_w", "vdv", "mtvv"):
             out[f"{k}.{p}"] = float(m[k])
-    out["max_link_violation_mm"] = result.max_link_violation_m * 1e3
+    out["max_link_violation_mm"] = float(to_mm(result.max_link_violation_m))
     return out
 
 

@@ -2,7 +2,8 @@
 
 Units are in the key names (mm, kg, deg, N/mm, N s/m, kg m^2). Every error names the
 file, the key path, what was found and what was expected, as one ``VehicleError``.
-Conversion to SI happens in one place only: :func:`si` (used by the MJCF builder).
+Conversion between the file's units and SI happens here only: :func:`si`, :func:`si_rate`
+and :func:`to_mm` (used by the MJCF builder, statics and ride runs).
 """
 from __future__ import annotations
 
@@ -30,6 +31,16 @@ MM = 1e-3  # the one mm -> m factor
 def si(mm):
     """mm (scalar or array) -> m."""
     return np.asarray(mm, dtype=float) * MM
+
+
+def si_rate(n_per_mm: float) -> float:
+    """Spring rate N/mm -> N/m."""
+    return float(n_per_mm) / MM
+
+
+def to_mm(m):
+    """m (scalar or array) -> mm: for reporting SI results in the vehicle file's unit."""
+    return np.asarray(m, dtype=float) / MM
 
 
 class VehicleError(UserError):

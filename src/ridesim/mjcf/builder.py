@@ -27,7 +27,7 @@ import numpy as np
 
 from ridesim.errors import UserError
 from ridesim.mjcf import flexbody, meshes
-from ridesim.vehicle import Axle, Vehicle, si
+from ridesim.vehicle import Axle, Vehicle, si, si_rate
 
 CORNERS = (("fl", "front", -1.0), ("fr", "front", 1.0), ("rl", "rear", -1.0), ("rr", "rear", 1.0))
 TIMESTEP_S = 0.0005
@@ -250,9 +250,9 @@ class _Builder:
         car = rod.add_body(name=f"carrier_{c}", pos=wc - top)
         slide = car.add_joint(name=f"strut_{c}", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=axis, pos=low - wc)
         spring = axle.spring
-        slide.stiffness = [spring.rate_n_per_mm * 1e3, 0.0, 0.0]
+        slide.stiffness = [si_rate(spring.rate_n_per_mm), 0.0, 0.0]
         slide.damping = [spring.damping_ns_per_m, 0.0, 0.0]
-        slide.springref = -self.preloads.spring_n.get(c, 0.0) / (spring.rate_n_per_mm * 1e3)
+        slide.springref = -self.preloads.spring_n.get(c, 0.0) / si_rate(spring.rate_n_per_mm)
         self._carrier_inertial(car, (1.0 - STRUT_ROD_FRACTION) * m["carrier_kg"], m["carrier_inertia_kgm2"])
         car.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=np.concatenate([low - wc, low - wc + 0.3 * axis]),
                      size=[0.025, 0, 0], rgba=[0.3, 0.3, 0.35, 1], contype=0, conaffinity=0, group=1)
@@ -294,7 +294,7 @@ class _Builder:
         t = self.spec.add_tendon(name=f"spring_{c}", width=0.02, rgba=[0.9, 0.6, 0.1, 1])
         t.wrap_site(f"spring_lower_{c}")
         t.wrap_site(f"spring_upper_{c}")
-        k = axle.spring.rate_n_per_mm * 1e3
+        k = si_rate(axle.spring.rate_n_per_mm)
         length = float(np.linalg.norm(up - lo))
         t.stiffness = [k, 0.0, 0.0]
         t.damping = [axle.spring.damping_ns_per_m, 0.0, 0.0]
@@ -342,7 +342,7 @@ class _Builder:
         # tyre: radial spring-damper from the contact point to the road under it (world Z);
         # ctrl = road height + (c/k) road velocity, so force = k (z_road - z + r_free - r_design)
         # + c (dz_road - dz), z = the design contact point; it can push but not pull (lift-off).
-        k, damp = axle.tyre.stiffness_n_per_mm * 1e3, axle.tyre.damping_ns_per_m
+        k, damp = si_rate(axle.tyre.stiffness_n_per_mm), axle.tyre.damping_ns_per_m
         free_minus_design = si(axle.tyre.free_radius_mm - corner.radius)
         act = self.spec.add_actuator(name=f"tyre_{c}", trntype=mujoco.mjtTrn.mjTRN_SITE, target=f"contact_{c}",
                                      refsite="road_origin", gear=[0, 0, 1, 0, 0, 0])

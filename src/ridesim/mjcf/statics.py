@@ -17,7 +17,7 @@ from ridesim.errors import UserError
 from ridesim.kinematics import AssemblyError
 from ridesim.mjcf import builder
 from ridesim.performance import study_travel
-from ridesim.vehicle import Vehicle, si
+from ridesim.vehicle import Vehicle, si, si_rate, to_mm
 
 STROKE_TOL_MM = 0.3
 SETTLE_S = 1.5
@@ -98,7 +98,7 @@ def strokes_mm(model: mujoco.MjModel, data: mujoco.MjData, vehicle: Vehicle) -> 
     for c, axle_name, sign in builder.CORNERS:
         design = builder.mirror(vehicle.axle(axle_name).hardpoints["wheel_centre"], sign)
         adr = model.sensor_adr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, f"wheel_pos_{c}")]
-        out[c] = (data.sensordata[adr + 2] - si(design)[2]) * 1e3
+        out[c] = float(to_mm(data.sensordata[adr + 2] - si(design)[2]))
     return out
 
 
@@ -148,9 +148,9 @@ def equilibrate(vehicle: Vehicle, model: mujoco.MjModel, preloads: builder.Prelo
             if not auto[c]:
                 continue
             axle = vehicle.axle(axle_name)
-            k = axle.spring.rate_n_per_mm * 1e3
+            k = si_rate(axle.spring.rate_n_per_mm)
             mr = float(axle.corner().curves(np.zeros(1))["motion_ratio"][0])
-            df = k * mr * s[c] * 1e-3
+            df = k * mr * float(si(s[c]))
             preloads.spring_n[c] += df
             kind, i = slots[c]
             if kind == "joint":

@@ -10,7 +10,7 @@ import mujoco
 import numpy as np
 
 from ridesim.mjcf import builder, flexbody, statics
-from ridesim.vehicle import Vehicle
+from ridesim.vehicle import Vehicle, to_mm
 
 KEY_SETTLED = "settled"
 
@@ -50,8 +50,8 @@ class VehicleModel:
             "corner_loads_n": self.equilibrium.tyre_loads_n,
             "static_strokes_mm": {k: float(v) for k, v in self.equilibrium.strokes_mm.items()},
             "spring_preloads_n": {k: float(v) for k, v in self.equilibrium.preloads.spring_n.items()},
-            "wheel_centre_height_mm": {k: 1e3 * v for k, v in wc_z.items()},
-            "cg_height_mm": float(1e3 * data.subtree_com[chassis][2]),
+            "wheel_centre_height_mm": {k: float(to_mm(v)) for k, v in wc_z.items()},
+            "cg_height_mm": float(to_mm(data.subtree_com[chassis][2])),
             "timestep_s": float(m.opt.timestep),
         }
 
