@@ -208,3 +208,16 @@ def test_spring_free_length_gives_the_preload_and_round_trips(exported_text):
         vmod.parse(text.replace("free_length_mm = 500.0", "free_length_mm = 100.0"), "short.toml")
     with pytest.raises(vmod.VehicleError, match="both preload_n and free_length_mm"):
         vmod.parse(text.replace("free_length_mm = 500.0", "free_length_mm = 500.0\npreload_n = 10.0"), "both.toml")
+
+
+def test_export_of_a_changed_vehicle_is_not_its_stale_source():
+    """A vehicle changed after reading (any dataclass replace) exports what it now is."""
+    import dataclasses
+
+    from ridesim import vehicle as vmod
+
+    v = vmod.load()
+    assert vmod.export_text(v) == v.source  # unchanged: the commented source is kept
+    renamed = dataclasses.replace(v, name="renamed-car")
+    again = vmod.parse(vmod.export_text(renamed), "again.toml")
+    assert again.name == "renamed-car" and again == renamed

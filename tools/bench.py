@@ -203,7 +203,7 @@ def run_breakdown(v, duration_s: float) -> dict:
     model = b_spec.compile()
     out["equilibrium_compile_s"] = time.perf_counter() - t0
     t0 = time.perf_counter()
-    eq = statics.solve(vp, model, warm)
+    eq = statics.solve(vp, model, warm.preloads, warm)
     out["equilibrium_warm_settle_s"] = time.perf_counter() - t0
     nstep = int(round(spec.duration_s / spec.timestep_s))
     t_ctrl = np.arange(nstep) * spec.timestep_s

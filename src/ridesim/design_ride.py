@@ -83,10 +83,11 @@ def select_dps(axle, numbers=None, dp_set: str | None = None) -> tuple[DP, ...]:
     if numbers is None:
         return dps
     numbers = list(numbers)
-    by_num = {d.number: d for d in axle_dps(axle, "all")}
+    by_num = {d.number: d for d in dps}
     bad = [n for n in numbers if n not in by_num]
     if bad:
-        raise UserError(f"--dps: DP{bad[0]} is not a DP of the {axle.position} axle (DP1..DP{max(by_num)})")
+        raise UserError(f"--dps: DP{bad[0]} is not a DP of the {axle.position} axle's "
+                        f"{dp_set or axle.dp_set!r} set (DP1..DP{max(by_num)})")
     return tuple(by_num[n] for n in sorted(set(numbers)))
 
 

@@ -296,9 +296,11 @@ def _sequential_section(page: Page, st, outdir: Path, axle: str, fig_no: int) ->
 
 
 def _modes_section(page: Page, modes) -> None:
-    rows = [[m.mode, m.shape, f"{m.mac:.3f}", f"{m.test_hz:.2f}", f"{m.paper_model_hz:.2f}", f"{m.model_hz:.2f}",
+    rows = [[m.mode, m.shape, f"{m.antisymmetry:.3f}", f"{m.rear_share:.2f}", f"{m.mac:.3f}", f"{m.test_hz:.2f}",
+             f"{m.paper_model_hz:.2f}", f"{m.model_hz:.2f}",
              f"{100 * (m.model_hz / m.test_hz - 1):+.2f} %", f"{m.paper_model_hz - m.test_hz:+.2f}"] for m in modes]
-    page.table(["mode", "shape (ours, by MAC)", "MAC", "test Hz (paper)", "ADAMS Hz (paper)", "ridesim Hz",
+    page.table(["mode", "shape (ours, from the mode's own measures)", "antisymmetry", "rear energy share",
+                "MAC vs intended", "test Hz (paper)", "ADAMS Hz (paper)", "ridesim Hz",
                 "ridesim vs test", "ADAMS - test Hz (paper)"], rows,
                "Table 14: free-free body modes of the generated model (MuJoCo mass matrix and stiffness) beside the "
                "paper's test and MSC/ADAMS values", left=2)

@@ -110,9 +110,7 @@ def equilibrium(vehicle: Vehicle, reference: Vehicle | None = None) -> statics.E
     key = hashlib.sha256(blob.encode()).hexdigest()  # cold and warm-started are different results
     if key not in _EQUILIBRIA:
         warm = equilibrium(reference) if reference is not None else None
-        preloads = warm.preloads if warm is not None else statics.first_estimate(vehicle)
-        spec, _ = builder.build(vehicle, preloads)
-        _EQUILIBRIA[key] = statics.solve(vehicle, spec.compile(), warm)
+        _EQUILIBRIA[key] = statics.flat_road(vehicle, warm)
     return _EQUILIBRIA[key]
 
 

@@ -427,5 +427,7 @@ def _check_assembly(origin: str, v: Vehicle) -> None:
 
 
 def export_text(v: Vehicle) -> str:
-    """TOML text of a vehicle: its own source (comments kept) when unmodified."""
-    return v.source if v.source else v.to_toml()
+    """TOML text of a vehicle: its own source (comments kept) when that still describes it."""
+    if v.source and parse(v.source, v.origin) == v:
+        return v.source
+    return v.to_toml()

@@ -12,7 +12,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import mujoco
-import numpy as np
 
 from ridesim.mjcf import builder, statics
 from ridesim.vehicle import Vehicle, si
@@ -50,7 +49,7 @@ def build_quarter_car(vehicle: Vehicle, corner: str = "fr", sprung_kg: float | N
     if sprung_kg is None:
         sprung_kg = corner_sprung_kg(vehicle, corner)
     if preload_n is None:
-        mr = float(axle.corner().curves(np.zeros(1))["motion_ratio"][0])
+        mr = statics.design_motion_ratio(axle)
         preload_n = sprung_kg * builder.GRAVITY / mr
     b = builder._Builder(vehicle, with_suspension=False, coupling=None,
                          preloads=builder.Preloads({corner: float(preload_n)}))

@@ -34,6 +34,11 @@ def unsprung_kg(vehicle: Vehicle, axle_name: str) -> float:
     return m["carrier_kg"] + m["wheel_kg"] + m.get("lower_arm_kg", 0.0)
 
 
+def design_motion_ratio(axle) -> float:
+    """Spring motion ratio -dL/ds of an axle at zero stroke (from the kinematics)."""
+    return float(axle.corner().curves(np.zeros(1))["motion_ratio"][0])
+
+
 def corner_loads(vehicle: Vehicle) -> dict[str, float]:
     """Static tyre loads (N) per corner from the CG of all masses."""
     xf = vehicle.axle("front").hardpoints["wheel_centre"][0]
@@ -59,7 +64,7 @@ def first_estimate(vehicle: Vehicle) -> builder.Preloads:
         axle = vehicle.axle(axle_name)
         corner = axle.corner()
         try:
-            mr = float(corner.curves(np.zeros(1))["motion_ratio"][0])
+            mr = design_motion_ratio(axle)
             corner.solve(study_travel(axle))
         except AssemblyError as e:
             raise StaticsError(f"{vehicle.origin}: axles.{axle_name}.hardpoints: {e}") from None
@@ -129,6 +134,7 @@ def equilibrate(vehicle: Vehicle, model: mujoco.MjModel, preloads: builder.Prelo
     data = mujoco.MjData(model)
     slots = {c: _spring_slot(model, c, vehicle.axle(a).template.name) for c, a, _ in builder.CORNERS}
     auto = {c: vehicle.axle(a).spring.preload_n is None for c, a, _ in builder.CORNERS}
+    mrs = {a: design_motion_ratio(vehicle.axle(a)) for a in ("front", "rear")}
     rounds = fixed_rounds or MAX_ROUNDS
     for r in range(rounds):
         mujoco.mj_resetData(model, data)
@@ -149,8 +155,7 @@ def equilibrate(vehicle: Vehicle, model: mujoco.MjModel, preloads: builder.Prelo
                 continue
             axle = vehicle.axle(axle_name)
             k = si_rate(axle.spring.rate_n_per_mm)
-            mr = float(axle.corner().curves(np.zeros(1))["motion_ratio"][0])
-            df = k * mr * float(si(s[c]))
+            df = k * mrs[axle_name] * float(si(s[c]))
             preloads.spring_n[c] += df
             kind, i = slots[c]
             if kind == "joint":
@@ -173,14 +178,23 @@ WARM_SETTLE_S = 0.6
 WARM_ROUNDS = 2
 
 
-def solve(vehicle: Vehicle, model: mujoco.MjModel, warm: Equilibrium | None = None) -> Equilibrium:
-    """Settle the model at zero stroke. Built with ``first_estimate`` preloads, or with
-    ``warm.preloads`` when ``warm`` (the equilibrium of a nearby design) is given: then each
-    round starts from its settled state and settles for a shorter time."""
+def solve(vehicle: Vehicle, model: mujoco.MjModel, preloads: builder.Preloads,
+          warm: Equilibrium | None = None) -> Equilibrium:
+    """Settle ``model`` (built with ``preloads``) at zero stroke. With ``warm`` (the
+    equilibrium of a nearby design, whose preloads the model was built with) each round
+    starts from its settled state, settles for a shorter time, and a fixed number of
+    rounds is run."""
+    preloads = builder.Preloads(dict(preloads.spring_n))
     if warm is None:
-        data, strokes, preloads = equilibrate(vehicle, model, first_estimate(vehicle))
+        data, strokes, preloads = equilibrate(vehicle, model, preloads)
     else:
-        preloads = builder.Preloads(dict(warm.preloads.spring_n))
         data, strokes, preloads = equilibrate(vehicle, model, preloads, warm.qpos, WARM_SETTLE_S, WARM_ROUNDS)
     loads = {c: float(data.actuator_force[model.actuator(f"tyre_{c}").id]) for c, _, _ in builder.CORNERS}
     return Equilibrium(preloads, strokes, data.qpos.copy(), loads)
+
+
+def flat_road(vehicle: Vehicle, warm: Equilibrium | None = None) -> Equilibrium:
+    """Build the car (first-estimate preloads, or ``warm``'s), compile and settle it."""
+    preloads = warm.preloads if warm is not None else first_estimate(vehicle)
+    spec, _ = builder.build(vehicle, preloads)
+    return solve(vehicle, spec.compile(), preloads, warm)

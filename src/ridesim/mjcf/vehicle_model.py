@@ -66,8 +66,7 @@ def check(vehicle: Vehicle) -> None:
 def build_vehicle_model(vehicle: Vehicle, road=None, equilibrium: statics.Equilibrium | None = None) -> VehicleModel:
     """Build and settle (or reuse a flat-road ``equilibrium``) the full vehicle."""
     if equilibrium is None:
-        spec, b = builder.build(vehicle, statics.first_estimate(vehicle))
-        equilibrium = statics.solve(vehicle, spec.compile())
+        equilibrium = statics.flat_road(vehicle)
     spec, b = builder.build(vehicle, equilibrium.preloads, road=road)
     spec.add_key(name=KEY_SETTLED, qpos=equilibrium.qpos, ctrl=np.zeros(len(spec.actuators)))
     model = spec.compile()
