@@ -341,6 +341,8 @@ def render_run(vehicle, run_spec, output: str | Path, spec: RenderSpec = RenderS
         raise RenderError(f"mp4 (H.264, yuv420p) needs an even width and height, found {spec.width}x{spec.height}")
     if spec.at_s is not None and kind != "png":
         raise RenderError(f"--at picks the time of a .png still; {str(output)!r} is {kind} output")
+    if spec.at_s is not None and spec.at_s > run_spec.duration_s + 1e-9:  # before any model or GL work
+        raise RenderError(f"--at: {spec.at_s:g} s is after the end of the run ({run_spec.duration_s:g} s)")
     t_start = time.perf_counter()
     backend, ctx, gl_renderer = open_gl(spec.width, spec.height)  # before anything draws
     try:
@@ -354,8 +356,6 @@ def render_run(vehicle, run_spec, output: str | Path, spec: RenderSpec = RenderS
         model, dt = prep.model, prep.spec.timestep_s
         if kind == "png":
             at = prep.nstep * dt if spec.at_s is None else spec.at_s
-            if at > prep.nstep * dt + 1e-9:
-                raise RenderError(f"--at: {at:g} s is after the end of the run ({prep.nstep * dt:g} s)")
             steps = np.array([int(round(at / dt))])
         else:
             steps = frame_steps(prep.nstep, dt, spec.fps, spec.slowmo)
