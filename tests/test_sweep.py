@@ -122,8 +122,8 @@ def test_worker_results_are_checked():
 # ---------------------------------------------------------------------------------------
 # the store: rerun skips, kill -9 and Ctrl-C leave it consistent
 # ---------------------------------------------------------------------------------------
-def _sweep_cmd(tmp_path, *extra):
-    return [sys.executable, "-m", "ridesim", "sweep", "--param", "axles.front.spring.rate_n_per_mm=20:30:8",
+def _sweep_cmd(tmp_path, *extra, points: int = 8):
+    return [sys.executable, "-m", "ridesim", "sweep", "--param", f"axles.front.spring.rate_n_per_mm=20:30:{points}",
             "--output", "rmsi_mean.vip", "--duration", "0.6", "--store", str(tmp_path / "store"),
             "-o", str(tmp_path / "res.csv"), *extra]
 
@@ -183,7 +183,7 @@ def test_kill9_mid_sweep_then_resume_runs_each_once(tmp_path):
 
 
 def test_ctrl_c_leaves_store_consistent_and_says_how_to_resume(tmp_path):
-    proc = subprocess.Popen(_sweep_cmd(tmp_path, "--executor", "serial"), env=_sweep_env(),
+    proc = subprocess.Popen(_sweep_cmd(tmp_path, "--executor", "serial", points=24), env=_sweep_env(),
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
     try:
         _wait_for_runs(tmp_path / "store", 1, proc)
@@ -196,11 +196,11 @@ def test_ctrl_c_leaves_store_consistent_and_says_how_to_resume(tmp_path):
     assert "run the same command again to resume" in err
     assert str(tmp_path / "store") in err
     n = len(_stored(tmp_path / "store"))
-    assert 1 <= n < 8
-    r = subprocess.run(_sweep_cmd(tmp_path, "--json"), env=_sweep_env(), capture_output=True, text=True, timeout=300)
+    assert 1 <= n < 24  # 24 points: the interrupt lands long before the last one
+    r = subprocess.run(_sweep_cmd(tmp_path, "--json", points=24), env=_sweep_env(), capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout)["reused"] == n
-    _check_complete(tmp_path, 8)
+    _check_complete(tmp_path, 24)
 
 
 def test_store_ignores_debris_and_foreign_files(tmp_path):
