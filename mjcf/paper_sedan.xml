@@ -1,7 +1,7 @@
 <mujoco model="paper-sedan">
   <compiler angle="radian" meshdir="assets" inertiafromgeom="false"/>
 
-  <option timestep="0.0005" tolerance="1e-10" iterations="50">
+  <option timestep="0.0008" tolerance="1e-10" integrator="implicitfast" iterations="50">
     <flag contact="disable"/>
   </option>
 
@@ -44,19 +44,33 @@
           <geom size="0.012 0.125" pos="-0.0075338 -0.0107626 -0.124308" quat="0.998614 -0.04311 0.030177 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.8 0.8 0.85 1"/>
           <body name="carrier_fl" pos="-0.032 -0.19 -0.531">
             <inertial pos="0 0 0" mass="14.4" diaginertia="0.12 0.12 0.06"/>
-            <joint name="strut_fl" type="slide" stiffness="28000" springref="-0.135641" damping="2800" pos="0.004 0.15 0.069" axis="0.0602704 0.0861006 0.994462"/>
+            <joint name="strut_fl" type="slide" stiffness="28000" springref="-0.135468" damping="2800" pos="0.004 0.15 0.069" axis="0.0602704 0.0861006 0.994462"/>
             <geom size="0.025 0.15" pos="0.0130406 0.162915 0.218169" quat="0.0526225 0.818097 -0.572668 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.3 0.3 0.35 1"/>
             <site name="lower_ball_joint_fl" size="0.008" pos="-0.008 0.034 -0.121"/>
             <site name="tie_rod_outer_fl" size="0.008" pos="0.131 0.069 0.009"/>
-            <site name="contact_fl" size="0.01" pos="0 0 -0.3234" rgba="0.9 0.2 0.2 1"/>
             <body name="wheel_fl">
-              <inertial pos="0 0 0" mass="19" diaginertia="0.55 0.85 0.55"/>
+              <inertial pos="0 0 0" mass="10.6267" diaginertia="0.2354 0.2208 0.2354"/>
               <joint name="wheel_spin_fl" axis="0 -1 0"/>
               <geom name="tyre_shape_fl" quat="0 1 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.08 0.08 1" mesh="tyre_front"/>
               <geom name="rim_fl" size="0.146 0.0615" quat="0.707107 0.707107 0 0" type="cylinder" contype="0" conaffinity="0" group="1" rgba="0.72 0.74 0.78 1"/>
               <geom name="spoke_fl_0" size="0.1387 0.0656 0.018" quat="0 1 0 0" type="box" contype="0" conaffinity="0" group="1" rgba="0.25 0.26 0.3 1"/>
               <geom name="spoke_fl_1" size="0.018 0.0656 0.1387" quat="0 1 0 0" type="box" contype="0" conaffinity="0" group="1" rgba="0.25 0.26 0.3 1"/>
               <site name="wheel_centre_fl" size="0.01"/>
+            </body>
+            <body name="ring_fl">
+              <inertial pos="0 0 0" mass="8.3733" diaginertia="1e-05 1e-05 1e-05"/>
+              <joint name="ring_x_fl" type="slide" stiffness="1.94113e+06" damping="393.482" axis="1 0 0"/>
+              <joint name="ring_z_fl" type="slide" stiffness="1.94113e+06" damping="393.482"/>
+              <site name="contact_fl" size="0.01" rgba="0.9 0.2 0.2 1"/>
+              <body name="belt_fl">
+                <inertial pos="0 0 0" mass="0.001" diaginertia="0.3146 0.6292 0.3146"/>
+                <joint name="belt_spin_fl" axis="0 -1 0"/>
+              </body>
+              <body name="patch_fl">
+                <inertial pos="0 0 0" mass="0.001" diaginertia="0.0005 0.001 0.0005"/>
+                <joint name="patch_spin_fl" axis="0 -1 0"/>
+                <site name="patch_centre_fl"/>
+              </body>
             </body>
           </body>
         </body>
@@ -90,15 +104,29 @@
           <site name="upper_lateral_outer_rl" size="0.008" pos="0.013 0.003 0.434"/>
           <site name="upper_trailing_outer_rl" size="0.008" pos="0.01 0.003 0.401"/>
           <site name="spring_lower_rl" size="0.008" pos="-0.001 0.108 -0.05"/>
-          <site name="contact_rl" size="0.01" pos="0 0 -0.2954" rgba="0.9 0.2 0.2 1"/>
           <body name="wheel_rl">
-            <inertial pos="0 0 0" mass="18" diaginertia="0.5 0.8 0.5"/>
+            <inertial pos="0 0 0" mass="10.3388" diaginertia="0.25905 0.3181 0.25905"/>
             <joint name="wheel_spin_rl" axis="0 -1 0"/>
             <geom name="tyre_shape_rl" quat="0 1 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.08 0.08 1" mesh="tyre_rear"/>
             <geom name="rim_rl" size="0.117 0.0615" quat="0.707107 0.707107 0 0" type="cylinder" contype="0" conaffinity="0" group="1" rgba="0.72 0.74 0.78 1"/>
             <geom name="spoke_rl_0" size="0.11115 0.0656 0.018" quat="0 1 0 0" type="box" contype="0" conaffinity="0" group="1" rgba="0.25 0.26 0.3 1"/>
             <geom name="spoke_rl_1" size="0.018 0.0656 0.11115" quat="0 1 0 0" type="box" contype="0" conaffinity="0" group="1" rgba="0.25 0.26 0.3 1"/>
             <site name="wheel_centre_rl" size="0.01"/>
+          </body>
+          <body name="ring_rl">
+            <inertial pos="0 0 0" mass="7.6612" diaginertia="1e-05 1e-05 1e-05"/>
+            <joint name="ring_x_rl" type="slide" stiffness="1.77605e+06" damping="360.019" axis="1 0 0"/>
+            <joint name="ring_z_rl" type="slide" stiffness="1.77605e+06" damping="360.019"/>
+            <site name="contact_rl" size="0.01" rgba="0.9 0.2 0.2 1"/>
+            <body name="belt_rl">
+              <inertial pos="0 0 0" mass="0.001" diaginertia="0.24095 0.4819 0.24095"/>
+              <joint name="belt_spin_rl" axis="0 -1 0"/>
+            </body>
+            <body name="patch_rl">
+              <inertial pos="0 0 0" mass="0.001" diaginertia="0.0005 0.001 0.0005"/>
+              <joint name="patch_spin_rl" axis="0 -1 0"/>
+              <site name="patch_centre_rl"/>
+            </body>
           </body>
         </body>
       </body>
@@ -123,19 +151,33 @@
           <geom size="0.012 0.125" pos="-0.0075338 0.0107626 -0.124308" quat="0.998614 0.04311 0.030177 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.8 0.8 0.85 1"/>
           <body name="carrier_fr" pos="-0.032 0.19 -0.531">
             <inertial pos="0 0 0" mass="14.4" diaginertia="0.12 0.12 0.06"/>
-            <joint name="strut_fr" type="slide" stiffness="28000" springref="-0.135676" damping="2800" pos="0.004 -0.15 0.069" axis="0.0602704 -0.0861006 0.994462"/>
+            <joint name="strut_fr" type="slide" stiffness="28000" springref="-0.135501" damping="2800" pos="0.004 -0.15 0.069" axis="0.0602704 -0.0861006 0.994462"/>
             <geom size="0.025 0.15" pos="0.0130406 -0.162915 0.218169" quat="0.0526225 -0.818097 -0.572668 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.3 0.3 0.35 1"/>
             <site name="lower_ball_joint_fr" size="0.008" pos="-0.008 -0.034 -0.121"/>
             <site name="tie_rod_outer_fr" size="0.008" pos="0.131 -0.069 0.009"/>
-            <site name="contact_fr" size="0.01" pos="0 0 -0.3234" rgba="0.9 0.2 0.2 1"/>
             <body name="wheel_fr">
-              <inertial pos="0 0 0" mass="19" diaginertia="0.55 0.85 0.55"/>
+              <inertial pos="0 0 0" mass="10.6267" diaginertia="0.2354 0.2208 0.2354"/>
               <joint name="wheel_spin_fr" axis="0 1 0"/>
               <geom name="tyre_shape_fr" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.08 0.08 1" mesh="tyre_front"/>
               <geom name="rim_fr" size="0.146 0.0615" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" group="1" rgba="0.72 0.74 0.78 1"/>
               <geom name="spoke_fr_0" size="0.1387 0.0656 0.018" type="box" contype="0" conaffinity="0" group="1" rgba="0.25 0.26 0.3 1"/>
               <geom name="spoke_fr_1" size="0.018 0.0656 0.1387" type="box" contype="0" conaffinity="0" group="1" rgba="0.25 0.26 0.3 1"/>
               <site name="wheel_centre_fr" size="0.01"/>
+            </body>
+            <body name="ring_fr">
+              <inertial pos="0 0 0" mass="8.3733" diaginertia="1e-05 1e-05 1e-05"/>
+              <joint name="ring_x_fr" type="slide" stiffness="1.94113e+06" damping="393.482" axis="1 0 0"/>
+              <joint name="ring_z_fr" type="slide" stiffness="1.94113e+06" damping="393.482"/>
+              <site name="contact_fr" size="0.01" rgba="0.9 0.2 0.2 1"/>
+              <body name="belt_fr">
+                <inertial pos="0 0 0" mass="0.001" diaginertia="0.3146 0.6292 0.3146"/>
+                <joint name="belt_spin_fr" axis="0 1 0"/>
+              </body>
+              <body name="patch_fr">
+                <inertial pos="0 0 0" mass="0.001" diaginertia="0.0005 0.001 0.0005"/>
+                <joint name="patch_spin_fr" axis="0 1 0"/>
+                <site name="patch_centre_fr"/>
+              </body>
             </body>
           </body>
         </body>
@@ -169,15 +211,29 @@
           <site name="upper_lateral_outer_rr" size="0.008" pos="0.013 -0.003 0.434"/>
           <site name="upper_trailing_outer_rr" size="0.008" pos="0.01 -0.003 0.401"/>
           <site name="spring_lower_rr" size="0.008" pos="-0.001 -0.108 -0.05"/>
-          <site name="contact_rr" size="0.01" pos="0 0 -0.2954" rgba="0.9 0.2 0.2 1"/>
           <body name="wheel_rr">
-            <inertial pos="0 0 0" mass="18" diaginertia="0.5 0.8 0.5"/>
+            <inertial pos="0 0 0" mass="10.3388" diaginertia="0.25905 0.3181 0.25905"/>
             <joint name="wheel_spin_rr" axis="0 1 0"/>
             <geom name="tyre_shape_rr" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.08 0.08 0.08 1" mesh="tyre_rear"/>
             <geom name="rim_rr" size="0.117 0.0615" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" group="1" rgba="0.72 0.74 0.78 1"/>
             <geom name="spoke_rr_0" size="0.11115 0.0656 0.018" type="box" contype="0" conaffinity="0" group="1" rgba="0.25 0.26 0.3 1"/>
             <geom name="spoke_rr_1" size="0.018 0.0656 0.11115" type="box" contype="0" conaffinity="0" group="1" rgba="0.25 0.26 0.3 1"/>
             <site name="wheel_centre_rr" size="0.01"/>
+          </body>
+          <body name="ring_rr">
+            <inertial pos="0 0 0" mass="7.6612" diaginertia="1e-05 1e-05 1e-05"/>
+            <joint name="ring_x_rr" type="slide" stiffness="1.77605e+06" damping="360.019" axis="1 0 0"/>
+            <joint name="ring_z_rr" type="slide" stiffness="1.77605e+06" damping="360.019"/>
+            <site name="contact_rr" size="0.01" rgba="0.9 0.2 0.2 1"/>
+            <body name="belt_rr">
+              <inertial pos="0 0 0" mass="0.001" diaginertia="0.24095 0.4819 0.24095"/>
+              <joint name="belt_spin_rr" axis="0 1 0"/>
+            </body>
+            <body name="patch_rr">
+              <inertial pos="0 0 0" mass="0.001" diaginertia="0.0005 0.001 0.0005"/>
+              <joint name="patch_spin_rr" axis="0 1 0"/>
+              <site name="patch_centre_rr"/>
+            </body>
           </body>
         </body>
       </body>
@@ -231,6 +287,18 @@
         <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
         <site name="sensor_steering" size="0.02" rgba="0.1 0.9 0.1 1"/>
       </body>
+    </body>
+    <body name="road_anchor_fl" pos="1.72441 -0.772 0" mocap="true">
+      <site name="road_anchor_fl" size="0.01" group="5"/>
+    </body>
+    <body name="road_anchor_fr" pos="1.72441 0.772 0" mocap="true">
+      <site name="road_anchor_fr" size="0.01" group="5"/>
+    </body>
+    <body name="road_anchor_rl" pos="4.42147 -0.768 0" mocap="true">
+      <site name="road_anchor_rl" size="0.01" group="5"/>
+    </body>
+    <body name="road_anchor_rr" pos="4.42147 0.768 0" mocap="true">
+      <site name="road_anchor_rr" size="0.01" group="5"/>
     </body>
   </worldbody>
 
@@ -490,14 +558,30 @@
       <joint joint="flex_floor" coef="-3.02705e-14"/>
       <joint joint="flex_steering" coef="3.33233e-14"/>
     </fixed>
-    <spatial name="tie_rod_fl" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.41298">
+    <spatial name="tie_rod_fl" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.412908">
       <site site="tie_rod_inner_fl"/>
       <site site="tie_rod_outer_fl"/>
     </spatial>
-    <spatial name="tie_rod_fr" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.412994">
+    <fixed name="windup_fl" stiffness="113949" damping="27.6331" springlength="0">
+      <joint joint="belt_spin_fl" coef="1"/>
+      <joint joint="wheel_spin_fl" coef="-1"/>
+    </fixed>
+    <fixed name="relax_fl" stiffness="136925" springlength="0">
+      <joint joint="patch_spin_fl" coef="1"/>
+      <joint joint="belt_spin_fl" coef="-1"/>
+    </fixed>
+    <spatial name="tie_rod_fr" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.412922">
       <site site="tie_rod_inner_fr"/>
       <site site="tie_rod_outer_fr"/>
     </spatial>
+    <fixed name="windup_fr" stiffness="113949" damping="27.6331" springlength="0">
+      <joint joint="belt_spin_fr" coef="1"/>
+      <joint joint="wheel_spin_fr" coef="-1"/>
+    </fixed>
+    <fixed name="relax_fr" stiffness="136925" springlength="0">
+      <joint joint="patch_spin_fr" coef="1"/>
+      <joint joint="belt_spin_fr" coef="-1"/>
+    </fixed>
     <spatial name="tie_rod_rl" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.40145">
       <site site="tie_rod_inner_rl"/>
       <site site="tie_rod_outer_rl"/>
@@ -518,10 +602,18 @@
       <site site="upper_trailing_inner_rl"/>
       <site site="upper_trailing_outer_rl"/>
     </spatial>
-    <spatial name="spring_rl" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516424">
+    <spatial name="spring_rl" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516594">
       <site site="spring_lower_rl"/>
       <site site="spring_upper_rl"/>
     </spatial>
+    <fixed name="windup_rl" stiffness="87272.8" damping="21.164" springlength="0">
+      <joint joint="belt_spin_rl" coef="1"/>
+      <joint joint="wheel_spin_rl" coef="-1"/>
+    </fixed>
+    <fixed name="relax_rl" stiffness="96990.6" springlength="0">
+      <joint joint="patch_spin_rl" coef="1"/>
+      <joint joint="belt_spin_rl" coef="-1"/>
+    </fixed>
     <spatial name="tie_rod_rr" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.40145">
       <site site="tie_rod_inner_rr"/>
       <site site="tie_rod_outer_rr"/>
@@ -542,10 +634,18 @@
       <site site="upper_trailing_inner_rr"/>
       <site site="upper_trailing_outer_rr"/>
     </spatial>
-    <spatial name="spring_rr" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.51645">
+    <spatial name="spring_rr" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516618">
       <site site="spring_lower_rr"/>
       <site site="spring_upper_rr"/>
     </spatial>
+    <fixed name="windup_rr" stiffness="87272.8" damping="21.164" springlength="0">
+      <joint joint="belt_spin_rr" coef="1"/>
+      <joint joint="wheel_spin_rr" coef="-1"/>
+    </fixed>
+    <fixed name="relax_rr" stiffness="96990.6" springlength="0">
+      <joint joint="patch_spin_rr" coef="1"/>
+      <joint joint="belt_spin_rr" coef="-1"/>
+    </fixed>
   </tendon>
 
   <equality>
@@ -578,10 +678,14 @@
   </equality>
 
   <actuator>
-    <general name="tyre_fl" site="contact_fl" refsite="road_origin" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="200000" biasprm="3520 -200000 -150"/>
-    <general name="tyre_fr" site="contact_fr" refsite="road_origin" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="200000" biasprm="3520 -200000 -150"/>
-    <general name="tyre_rl" site="contact_rl" refsite="road_origin" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="200000" biasprm="3320 -200000 -150"/>
-    <general name="tyre_rr" site="contact_rr" refsite="road_origin" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="200000" biasprm="3320 -200000 -150"/>
+    <general name="slip_fl" site="patch_centre_fl" refsite="road_origin" gear="1 0 0 0 -0.33201" biastype="affine" gainprm="0" biasprm="0 0 -7858.26"/>
+    <general name="tyre_fl" site="contact_fl" refsite="road_anchor_fl" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="222974" biasprm="76034 -222974 -150"/>
+    <general name="slip_fr" site="patch_centre_fr" refsite="road_origin" gear="1 0 0 0 -0.33201" biastype="affine" gainprm="0" biasprm="0 0 -7858.26"/>
+    <general name="tyre_fr" site="contact_fr" refsite="road_anchor_fr" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="222974" biasprm="76034 -222974 -150"/>
+    <general name="slip_rl" site="patch_centre_rl" refsite="road_origin" gear="1 0 0 0 -0.303631" biastype="affine" gainprm="0" biasprm="0 0 -5322.32"/>
+    <general name="tyre_rl" site="contact_rl" refsite="road_anchor_rl" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="225380" biasprm="70318.6 -225380 -150"/>
+    <general name="slip_rr" site="patch_centre_rr" refsite="road_origin" gear="1 0 0 0 -0.303631" biastype="affine" gainprm="0" biasprm="0 0 -5322.32"/>
+    <general name="tyre_rr" site="contact_rr" refsite="road_anchor_rr" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="225380" biasprm="70318.6 -225380 -150"/>
     <general name="speed" site="chassis_cg" ctrlrange="-60 60" gear="-1" biastype="affine" gainprm="20000" biasprm="0 0 -20000"/>
   </actuator>
 
@@ -596,21 +700,33 @@
     <framepos objtype="site" objname="wheel_centre_fl" reftype="xbody" refname="chassis" name="wheel_pos_fl"/>
 
     <actuatorfrc actuator="tyre_fl" name="tyre_load_fl"/>
+
+    <actuatorfrc actuator="slip_fl" name="slip_force_fl"/>
+    <framezaxis objtype="site" objname="road_anchor_fl" name="road_normal_fl"/>
     <jointvel joint="wheel_spin_fl" name="omega_fl"/>
     <framelinvel objtype="site" objname="wheel_centre_fr" name="vel_wheel_fr"/>
     <framepos objtype="site" objname="wheel_centre_fr" reftype="xbody" refname="chassis" name="wheel_pos_fr"/>
 
     <actuatorfrc actuator="tyre_fr" name="tyre_load_fr"/>
+
+    <actuatorfrc actuator="slip_fr" name="slip_force_fr"/>
+    <framezaxis objtype="site" objname="road_anchor_fr" name="road_normal_fr"/>
     <jointvel joint="wheel_spin_fr" name="omega_fr"/>
     <framelinvel objtype="site" objname="wheel_centre_rl" name="vel_wheel_rl"/>
     <framepos objtype="site" objname="wheel_centre_rl" reftype="xbody" refname="chassis" name="wheel_pos_rl"/>
 
     <actuatorfrc actuator="tyre_rl" name="tyre_load_rl"/>
+
+    <actuatorfrc actuator="slip_rl" name="slip_force_rl"/>
+    <framezaxis objtype="site" objname="road_anchor_rl" name="road_normal_rl"/>
     <jointvel joint="wheel_spin_rl" name="omega_rl"/>
     <framelinvel objtype="site" objname="wheel_centre_rr" name="vel_wheel_rr"/>
     <framepos objtype="site" objname="wheel_centre_rr" reftype="xbody" refname="chassis" name="wheel_pos_rr"/>
 
     <actuatorfrc actuator="tyre_rr" name="tyre_load_rr"/>
+
+    <actuatorfrc actuator="slip_rr" name="slip_force_rr"/>
+    <framezaxis objtype="site" objname="road_anchor_rr" name="road_normal_rr"/>
     <jointvel joint="wheel_spin_rr" name="omega_rr"/>
     <framepos objtype="site" objname="lower_ball_joint_arm_fl" name="pos_lower_ball_joint_arm_fl"/>
     <framepos objtype="site" objname="lower_ball_joint_fl" name="pos_lower_ball_joint_fl"/>
@@ -643,6 +759,6 @@
   </sensor>
 
   <keyframe>
-    <key name="settled" qpos="0.000890668 -2.03761e-07 0.0500477 0.999991 -1.76395e-07 -0.00421804 6.05026e-09 0.000355495 1 8.79818e-06 -7.69598e-06 -9.12169e-07 -0.00011006 -0.00177751 0.00031365 0.000362727 -7.62939e-05 7.80594e-06 -0.000344952 1 4.57079e-06 6.27551e-05 5.10223e-05 -0.00163661 0.000746825 0.000851312 0.00041921 1 -1.33958e-05 -1.17078e-05 1.39903e-06 -0.000167407 0.00178554 -0.000477092 0.000345897 -7.34061e-05 -7.50271e-06 -0.000331877 1 -4.40022e-06 6.03824e-05 -4.9093e-05 0.00164135 0.000727352 0.000817573 0.00031937 -0.000255416 -0.000143422 -0.000133416 -0.00011301 -0.000130568 -0.000149763"/>
+    <key name="settled" qpos="0.000872522 -6.87758e-07 0.0502125 0.999991 -6.35676e-07 -0.00420068 1.53228e-08 0.000355087 1 1.01762e-05 -8.89283e-06 -1.00171e-06 -0.000127398 -0.00297242 1.71051e-05 0.00203166 -0.00297242 -0.00297243 0.000363049 0.000363184 -7.49874e-05 7.66564e-06 -0.000338941 1 4.43971e-06 6.1699e-05 5.01584e-05 -0.00284615 1.33248e-05 0.00160966 -0.00284615 -0.00284615 0.000746683 0.00085147 0.000418802 1 -1.46609e-05 -1.28039e-05 1.47542e-06 -0.000183313 0.0029818 1.71173e-05 0.00203123 0.0029818 0.0029818 -0.000522411 0.000346354 -7.17779e-05 -7.32898e-06 -0.000324409 1 -4.24994e-06 5.90619e-05 -4.80141e-05 0.00286194 1.33372e-05 0.00161014 0.00286194 0.00286194 0.000727213 0.000817731 0.000319265 -0.000255433 -0.000143437 -0.000133366 -0.000112961 -0.000130621 -0.000149812"/>
   </keyframe>
 </mujoco>

@@ -6,6 +6,7 @@ import json
 from importlib import resources
 from pathlib import Path
 
+import mujoco
 import numpy as np
 import pytest
 from scipy.integrate import trapezoid
@@ -214,15 +215,35 @@ def test_bad_property_file_is_one_line_naming_it(case, builtin, cli, tmp_path):
         assert not out.exists()
 
 
-def test_anchor_path_is_the_effective_plane():
-    """The anchor sits ANCHOR_M below the road point along the plane's normal; ctrl adds the height."""
-    s = np.array([0.0, 0.1, -0.05])
-    pos = ring.anchor_path(np.array([1.0, 0.7, -99.0]), np.array([0.0, 1.0, 2.0]), s)
-    n = np.stack([s, np.zeros(3), np.ones(3)], 1) / np.sqrt(1 + s**2)[:, None]
-    road_point = np.stack([1.0 - np.array([0.0, 1.0, 2.0]), np.full(3, 0.7), np.zeros(3)], 1)
-    assert np.allclose(pos, road_point - ring.ANCHOR_M * n)
+def test_normal_force_acts_along_the_effective_plane(builtin):
+    """The anchor frame's z axis is the effective plane's normal; the normal actuator's length is
+    the ring centre's distance from the anchor along it, and its force acts along it at the
+    ring's centre (checked against MuJoCo's site Jacobian); ctrl adds the height."""
+    rig = tyre_rig.build(builtin, "front", 40.0 / 3.6)
+    m = rig.model
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    x0 = d.mocap_pos[0].copy()
+    for s in (0.0, 0.1, -0.05):
+        pos, quat = ring.anchor_path(x0, np.array([0.0, 0.004]), np.array([s, s]))
+        assert np.allclose(pos[1], x0 - [0.004, 0.0, 0.0]) and pos[1, 2] == 0.0
+        d.mocap_pos[0], d.mocap_quat[0] = pos[1], quat[1]
+        mujoco.mj_forward(m, d)
+        n = np.array([s, 0.0, 1.0]) / np.sqrt(1 + s * s)
+        assert np.allclose(d.sensor("road_normal_rig").data, n, atol=1e-12)
+        a = m.actuator("tyre_rig").id
+        centre = d.site("contact_rig").xpos
+        assert abs(d.actuator_length[a] - n @ (centre - pos[1])) < 1e-12
+        jac = np.zeros((3, m.nv))
+        mujoco.mj_jacSite(m, d, jac, None, m.site("contact_rig").id)
+        moment = np.zeros(m.nv)  # the actuator's generalised force per newton
+        adr, nnz = d.moment_rowadr[a], d.moment_rownnz[a]
+        moment[d.moment_colind[adr:adr + nnz]] = d.actuator_moment[adr:adr + nnz]
+        assert np.allclose(moment, jac.T @ n, atol=1e-12)
     h, r0 = np.array([0.0, 0.01, 0.0]), 0.3
-    assert np.allclose(ring.normal_height(h, s, r0), h * n[:, 2] - r0 * (1 - n[:, 2]))
+    s = np.array([0.0, 0.1, -0.05])
+    nz = 1 / np.sqrt(1 + s**2)
+    assert np.allclose(ring.normal_height(h, s, r0), h * nz - r0 * (1 - nz))
 
 
 def test_ride_matrix_in_both_directions(cli):

@@ -1,7 +1,8 @@
 """Benchmark: the default bar run (ridesim's rollout path) against a bare mj_step loop, per tyre model.
 
 Cases, run side by side and alternating over several repeats: the built-in car with each
-tyre model (rigid_ring, its default, and envelope), and a second vehicle file (by default
+tyre model at its own time step (rigid_ring, its default, at 0.8 ms; envelope at 0.5 ms), the
+rigid ring at 0.5 ms (what its step buys), and a second vehicle file (by default
 docs/examples/sedan_force_elements.toml: spring and damper curves, stops, bushings). For
 each, ridesim's rollout and a bare mj_step loop step the same compiled model from the same
 state. Prints medians, real-time factors, ridesim's overhead and the cost ratios, and
@@ -19,6 +20,7 @@ from pathlib import Path
 
 import mujoco
 
+from ridesim.model import ring
 from ridesim.ride import ride
 from ridesim.vehicle import vehicle
 
@@ -34,9 +36,7 @@ def _bare(prep) -> float:
     ctrl = prep.control[0]
     t0 = time.perf_counter()
     for i in range(prep.nstep):
-        d.ctrl[:] = ctrl[i, :m.nu]
-        if m.nmocap:
-            d.mocap_pos[:] = ctrl[i, m.nu:].reshape(-1, 3)
+        ring.set_inputs(m, d, ctrl[i])
         mujoco.mj_step(m, d)
     return time.perf_counter() - t0
 
@@ -49,6 +49,7 @@ def main() -> None:
     args = ap.parse_args()
     v = vehicle.load()
     cases = {name: (v, ride.RunSpec(tyre=name)) for name in MODELS}
+    cases["rigid_ring at 0.5 ms"] = (v, ride.RunSpec(tyre="rigid_ring", timestep_s=0.0005))  # its step's price
     if args.compare != "none":
         v2 = vehicle.load(args.compare)
         cases[Path(args.compare).stem] = (v2, ride.RunSpec())

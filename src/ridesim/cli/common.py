@@ -87,4 +87,5 @@ def _add_run_options(sp, duration: float = 3.0) -> None:
                     help="tyre model of both axles (default: the vehicle file's; the built-in car's is rigid_ring): "
                     "rigid_ring (MF-Swift-class belt from the .tir file), envelope (tandem cams on a radial "
                     "spring) or point (the raw road)")
-    sp.add_argument("--timestep", type=_real(*RUN_LIMITS["timestep_s"], " s"), default=0.0005, metavar="S")
+    sp.add_argument("--timestep", type=_real(*RUN_LIMITS["timestep_s"], " s"), default=None, metavar="S",
+                    help="time step (default: the model's, 0.5 ms; 0.8 ms with a rigid-ring tyre)")

@@ -20,7 +20,7 @@ def cmd_simulate(args) -> int:
         csv = plan.file(args.csv, "--csv")
         png, env = plan.figure(args.plot, "--plot"), plan.figure(args.envelope_plot, "--envelope-plot")
         print(f"simulating {v.name}: {spec.road} at {spec.speed_kph:g} km/h for {spec.duration_s:g} s "
-              f"({tyres} tyre, dt {spec.timestep_s * 1e3:g} ms)", file=sys.stderr)
+              f"({tyres} tyre, dt {spec.resolved(spec.vehicle(v)).timestep_s * 1e3:g} ms)", file=sys.stderr)
         validity = None
         if args.method == "linear":
             from ridesim.linear import linear

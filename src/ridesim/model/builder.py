@@ -39,6 +39,7 @@ from ridesim.vehicle.vehicle import Axle, Vehicle, si, si_rate, to_mm
 
 CORNERS = (("fl", "front", -1.0), ("fr", "front", 1.0), ("rl", "rear", -1.0), ("rr", "rear", 1.0))
 TIMESTEP_S = 0.0005
+RING_TIMESTEP_S = 0.0008  # a car with a rigid-ring tyre (implicitfast): see timestep()
 GRAVITY = 9.81
 STRUT_ROD_FRACTION = 0.1  # of the front carrier mass, carried by the strut rod (needs real mass)
 EQ_SOLREF = (0.001, 1.0)  # 1 ms time constant: MuJoCo's floor of 2 steps at 0.5 ms
@@ -142,7 +143,7 @@ class _Builder:
         s.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
         s.meshdir = "assets"
         opt = s.option
-        opt.timestep = TIMESTEP_S
+        opt.timestep = timestep(self.v) if self.with_suspension else TIMESTEP_S
         opt.integrator = integrator(self.v) if self.with_suspension else mujoco.mjtIntegrator.mjINT_EULER
         opt.solver = mujoco.mjtSolver.mjSOL_NEWTON
         opt.iterations = 50
@@ -580,12 +581,24 @@ class _Builder:
                                  objtype=mujoco.mjtObj.mjOBJ_SITE, objname=site)
 
 
+def _has_ring(vehicle: Vehicle) -> bool:
+    return any(ax.tyre.model == "rigid_ring" for ax in vehicle.axles.values())
+
+
 def integrator(vehicle: Vehicle):
     """Euler (implicit in joint damping), or implicitfast where a rigid-ring tyre's slip damper
     acts on its near-massless contact patch (see ring.py)."""
-    if any(ax.tyre.model == "rigid_ring" for ax in vehicle.axles.values()):
-        return mujoco.mjtIntegrator.mjINT_IMPLICITFAST
-    return mujoco.mjtIntegrator.mjINT_EULER
+    return mujoco.mjtIntegrator.mjINT_IMPLICITFAST if _has_ring(vehicle) else mujoco.mjtIntegrator.mjINT_EULER
+
+
+def timestep(vehicle: Vehicle) -> float:
+    """The model's own time step (s): 0.5 ms; 0.8 ms with a rigid-ring tyre.
+
+    implicitfast costs ~12 us a step more than Euler here (48 vs 31 us at nv 63 vs 47), so at
+    0.5 ms a rigid-ring run is slower than 12x real time; its stiff parts (the slip damper)
+    are implicit, so the step is set by accuracy: 0.75 ms changes the paper test's RMSI by
+    -1.2 % (z) and -0.6 % (x) against 0.5 ms (README, "Rigid ring: time step and speed")."""
+    return RING_TIMESTEP_S if _has_ring(vehicle) else TIMESTEP_S
 
 
 def static_load(vehicle: Vehicle, axle_name: str) -> float:

@@ -18,12 +18,15 @@ Per wheel ``c`` (the rim is ``wheel_<c>``, spinning on its carrier):
   diverged where the damper's rotational part reaches a light DOF, the five-link carrier's
   rotation about the spin axis.)
 - ``tyre_<c>``: the normal contact force, a push-only spring-damper (residual stiffness
-  c_vr, VERTICAL_DAMPING) on the spatial tendon ``normal_<c>`` from the ring's centre
-  ``contact_<c>`` to a mocap anchor ``road_anchor_<c>`` ANCHOR_M below the effective road point
-  along the effective plane's normal: its line passes through the ring's centre, as a round
-  belt's does, so it puts no moment on the wheel or carrier. Moving the anchor (rollout's mocap
-  input) tilts the force with the effective slope; ``ctrl`` adds the effective height along
-  the normal (``normal_height``). F_n = c_vr (ctrl + ANCHOR_M + r0 - length) - k length_dot, >= 0.
+  c_vr, VERTICAL_DAMPING) at the ring's centre ``contact_<c>``, measured and acting along the
+  z axis of a mocap frame ``road_anchor_<c>`` (site transmission with refsite): the frame sits
+  on the road's base plane below the wheel and turns with the effective slope, so its z axis
+  is the effective plane's normal (rollout's mocap inputs: position and quaternion). The
+  actuator's length is the ring centre's distance along that normal, its force's line passes
+  through the ring's centre, as a round belt's does (no moment on the wheel or carrier), and
+  ``ctrl`` adds the effective height along the normal (``normal_height``).
+  F_n = c_vr (ctrl + r0 - length) - k length_dot, >= 0. (No large offsets in the model: the
+  MJCF's 6-digit numbers keep the static load to a newton.)
 """
 from __future__ import annotations
 
@@ -32,7 +35,6 @@ import numpy as np
 
 from ridesim.vehicle.rigid_ring import RingTyre
 
-ANCHOR_M = 100.0  # anchor distance below the road: the force direction error is (x offset / ANCHOR_M)^2 / 2
 PATCH_IYY = 1e-3  # kg m^2: near-massless contact patch base (0.2 % of a belt)
 SMALL_INERTIA = 1e-5  # kg m^2 of bodies that only translate
 
@@ -56,8 +58,8 @@ def add(spec: mujoco.MjSpec, carrier, wheel_joint: str, c: str, ring: RingTyre, 
 
     ``carrier``: the body the rim spins on (origin = wheel centre); ``a``: spin axis in the
     carrier frame; ``fz``: static load (N) for K_x, sigma_c, r_e; ``anchor_world``: the
-    world position of the contact point at design (the anchor starts ANCHOR_M below the
-    flat road, z = 0, there).
+    world position of the contact point at design (the anchor starts there, on the flat
+    road z = 0, level).
     """
     ex, ez = plane_axes(a)
     r_e = ring.rolling_radius(fz)
@@ -94,62 +96,76 @@ def add(spec: mujoco.MjSpec, carrier, wheel_joint: str, c: str, ring: RingTyre, 
     slip.gainprm[0] = 0.0  # no control: force = -c_d x slip speed
     slip.biasprm[:3] = [0.0, 0.0, -slip_damping(ring, fz, speed_mps)]
 
-    anchor = spec.worldbody.add_body(name=f"road_anchor_{c}", mocap=True,
-                                     pos=[anchor_world[0], anchor_world[1], -ANCHOR_M])
+    anchor = spec.worldbody.add_body(name=f"road_anchor_{c}", mocap=True, pos=[anchor_world[0], anchor_world[1], 0.0])
     anchor.add_site(name=f"road_anchor_{c}", size=[0.01] * 3, group=5)
-    normal = spec.add_tendon(name=f"normal_{c}", width=0.001, rgba=[0, 0, 0, 0], group=5)
-    normal.wrap_site(f"contact_{c}")
-    normal.wrap_site(f"road_anchor_{c}")
-    act = spec.add_actuator(name=f"tyre_{c}", trntype=mujoco.mjtTrn.mjTRN_TENDON, target=f"normal_{c}")
+    act = spec.add_actuator(name=f"tyre_{c}", trntype=mujoco.mjtTrn.mjTRN_SITE, target=f"contact_{c}",
+                            refsite=f"road_anchor_{c}", gear=[0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
     act.gaintype, act.biastype = mujoco.mjtGain.mjGAIN_FIXED, mujoco.mjtBias.mjBIAS_AFFINE
     act.gainprm[0] = ring.c_residual
-    act.biasprm[:3] = [ring.c_residual * (ANCHOR_M + ring.r0), -ring.c_residual, -ring.k_z]
+    act.biasprm[:3] = [ring.c_residual * ring.r0, -ring.c_residual, -ring.k_z]
     act.forcelimited = True
     act.forcerange = [0.0, 1e6]
 
 
+def is_ring(model: mujoco.MjModel, c: str) -> bool:
+    """Whether corner c's tyre is a rigid ring (its normal force acts in a road-anchor frame)."""
+    return mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, f"road_anchor_{c}") >= 0
+
+
 def add_sensors(spec: mujoco.MjSpec, c: str) -> None:
-    """What ``forces`` reads: the normal force, the slip force and both ends of the normal tendon."""
+    """What ``forces`` reads: the normal force, the slip force and the normal's direction."""
     for name, kind, obj, target in ((f"tyre_load_{c}", mujoco.mjtSensor.mjSENS_ACTUATORFRC,
                                      mujoco.mjtObj.mjOBJ_ACTUATOR, f"tyre_{c}"),
                                     (f"slip_force_{c}", mujoco.mjtSensor.mjSENS_ACTUATORFRC,
                                      mujoco.mjtObj.mjOBJ_ACTUATOR, f"slip_{c}"),
-                                    (f"contact_pos_{c}", mujoco.mjtSensor.mjSENS_FRAMEPOS,
-                                     mujoco.mjtObj.mjOBJ_SITE, f"contact_{c}"),
-                                    (f"anchor_pos_{c}", mujoco.mjtSensor.mjSENS_FRAMEPOS,
+                                    (f"road_normal_{c}", mujoco.mjtSensor.mjSENS_FRAMEZAXIS,
                                      mujoco.mjtObj.mjOBJ_SITE, f"road_anchor_{c}")):
         spec.add_sensor(name=name, type=kind, objtype=obj, objname=target)
 
 
 def forces(model: mujoco.MjModel, sd: np.ndarray, c: str) -> tuple[np.ndarray, np.ndarray]:
     """Vertical and longitudinal (positive forward) road force on corner c's tyre (N) at each
-    row of sensordata ``sd``, as MuJoCo applied them: the normal force along its tendon's actual
-    direction (contact point minus anchor), plus the slip force along X."""
+    row of sensordata ``sd``, as MuJoCo applied them: the normal force along the anchor frame's
+    actual z axis, plus the slip force along X."""
     def col(name, n):
         a = model.sensor(name).adr[0]
         return sd[:, a:a + n]
     normal = col(f"tyre_load_{c}", 1)[:, 0]
-    u = col(f"contact_pos_{c}", 3) - col(f"anchor_pos_{c}", 3)
-    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    u = col(f"road_normal_{c}", 3)
     fz = normal * u[:, 2]
     fx = -(col(f"slip_force_{c}", 1)[:, 0] + normal * u[:, 0])  # the road's push along +X is rearward
     return fz, fx
 
 
-def anchor_path(x0: np.ndarray, distance: np.ndarray, slope: np.ndarray) -> np.ndarray:
-    """Mocap anchor positions (N, 3) of one wheel over a run.
+MOCAP_SPEC = int(mujoco.mjtState.mjSTATE_MOCAP_POS) | int(mujoco.mjtState.mjSTATE_MOCAP_QUAT)
 
-    ``x0``: the anchor's world position at rest (below the wheel's contact point); ``distance``:
-    how far the wheel has travelled forward (-X, m) at each step; ``slope``: the effective
-    forward slope (-) there. The effective plane's upward normal is (s, 0, 1)/sqrt(1+s^2) in
-    world axes (X rearward): a rising road tilts the force rearward, retarding.
+
+def set_inputs(model: mujoco.MjModel, data: mujoco.MjData, row: np.ndarray) -> None:
+    """One row of a run's inputs, as rollout reads it: ctrl, then the mocap positions and quaternions."""
+    nu, nm = model.nu, model.nmocap
+    data.ctrl[:] = row[:nu]
+    if nm:
+        data.mocap_pos[:] = row[nu:nu + 3 * nm].reshape(-1, 3)
+        data.mocap_quat[:] = row[nu + 3 * nm:nu + 7 * nm].reshape(-1, 4)
+
+
+def anchor_path(x0: np.ndarray, distance: np.ndarray, slope: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Mocap anchor poses of one wheel over a run: positions (N, 3) and quaternions (N, 4).
+
+    ``x0``: the anchor's world position at rest (the wheel's contact point on the base plane
+    z = 0); ``distance``: how far the wheel has travelled forward (-X, m) at each step;
+    ``slope``: the effective forward slope (-) there. The frame is turned about Y by
+    beta = atan(s), so its z axis is the effective plane's upward normal (s, 0, 1)/sqrt(1+s^2)
+    in world axes (X rearward): a rising road tilts the force rearward, retarding.
     """
-    root = np.sqrt(1.0 + slope**2)
     pos = np.empty((distance.size, 3))
-    pos[:, 0] = x0[0] - distance - ANCHOR_M * slope / root
+    pos[:, 0] = x0[0] - distance
     pos[:, 1] = x0[1]
-    pos[:, 2] = -ANCHOR_M / root  # the road's base plane is z = 0
-    return pos
+    pos[:, 2] = 0.0
+    half = 0.5 * np.arctan(slope)
+    quat = np.zeros((distance.size, 4))
+    quat[:, 0], quat[:, 2] = np.cos(half), np.sin(half)
+    return pos, quat
 
 
 def normal_height(height: np.ndarray, slope: np.ndarray, r0: float) -> np.ndarray:
@@ -162,6 +178,6 @@ def normal_height(height: np.ndarray, slope: np.ndarray, r0: float) -> np.ndarra
 
 
 def free_radius(model: mujoco.MjModel, c: str) -> float:
-    """r0 (m) of corner c's ring, from its normal actuator (bias c_vr (ANCHOR_M + r0))."""
+    """r0 (m) of corner c's ring, from its normal actuator (bias c_vr r0)."""
     i = model.actuator(f"tyre_{c}").id
-    return float(model.actuator_biasprm[i, 0] / model.actuator_gainprm[i, 0] - ANCHOR_M)
+    return float(model.actuator_biasprm[i, 0] / model.actuator_gainprm[i, 0])

@@ -588,6 +588,7 @@ def write_report(outdir, vehicle=None, quick: bool = False, executor: str = "pro
     outdir.mkdir(parents=True, exist_ok=True)
     v = vehicle if vehicle is not None else vehicle_mod.load()
     spec = study_kw.pop("spec", None) or RunSpec(duration_s=QUICK_DURATION_S if quick else RunSpec().duration_s)
+    spec = spec.resolved(spec.vehicle(v))  # the report states the step it ran at
     if quick:
         study_kw.setdefault("dps", {a: design_ride.select_dps(v.axle(a), QUICK_DPS[a]) for a in QUICK_DPS})
         study_kw.setdefault("max_iter", QUICK_ITER)

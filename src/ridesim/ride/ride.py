@@ -41,32 +41,36 @@ class RunSpec:
     """What to run. The default is the paper's test: 10 x 10 mm bar at 40 km/h for 3 s.
 
     ``tyre``: None runs each axle's own tyre model (the vehicle file's); a model name
-    replaces both axles' (``--tyre``)."""
+    replaces both axles' (``--tyre``). ``timestep_s``: None takes the model's own step
+    (builder.timestep: 0.5 ms, 0.8 ms with a rigid-ring tyre); ``prepare`` fills it in."""
 
     road: str | dict = "bar"
     speed_kph: float = 40.0
     duration_s: float = 3.0
     settle_s: float = 0.25
     tyre: str | None = None
-    timestep_s: float = builder.TIMESTEP_S
+    timestep_s: float | None = None
 
     def __post_init__(self):
         if self.tyre is not None and self.tyre not in TYRE_MODELS:
             raise RunError(f"tyre model: found {self.tyre!r}, expected one of {', '.join(TYRE_MODELS)}")
         for name, (lo, hi) in RUN_BOUNDS.items():
             v = getattr(self, name)
+            if v is None and name == "timestep_s":
+                continue
             if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)):
                 raise RunError(f"{name}: found {inputs.shorten(v)}, expected a number in {lo:g}..{hi:g}")
             if not (np.isfinite(v) and lo <= v <= hi):
                 raise RunError(f"{name}: found {v!r}, expected a number in {lo:g}..{hi:g}")
         if self.settle_s >= self.duration_s:
             raise RunError(f"settle_s ({self.settle_s:g} s) must be shorter than duration_s ({self.duration_s:g} s)")
-        nstep = int(round(self.duration_s / self.timestep_s))
+        dt = builder.TIMESTEP_S if self.timestep_s is None else self.timestep_s  # the smallest default
+        nstep = int(round(self.duration_s / dt))
         if nstep > MAX_RUN_STEPS:
-            raise RunError(f"duration_s {self.duration_s:g} s at timestep_s {self.timestep_s:g} s is {nstep} steps; "
+            raise RunError(f"duration_s {self.duration_s:g} s at timestep_s {dt:g} s is {nstep} steps; "
                            f"expected at most {MAX_RUN_STEPS} (a shorter run or a longer timestep)")
-        if nstep * self.timestep_s - self.settle_s < MIN_WINDOW_S - 1e-12:
-            raise RunError(f"duration_s {self.duration_s!r} s leaves {nstep * self.timestep_s - self.settle_s:.4g} s "
+        if nstep * dt - self.settle_s < MIN_WINDOW_S - 1e-12:
+            raise RunError(f"duration_s {self.duration_s!r} s leaves {nstep * dt - self.settle_s:.4g} s "
                            f"after settle_s {self.settle_s:g} s; expected a metrics window of at least "
                            f"{MIN_WINDOW_S:g} s (one RMSI interval)")
 
@@ -80,6 +84,12 @@ class RunSpec:
     def vehicle(self, vehicle: Vehicle) -> Vehicle:
         """The vehicle this run uses: ``vehicle`` with the run's tyre model, if it names one."""
         return vehicle if self.tyre is None else vehicle.with_tyre_model(self.tyre)
+
+    def resolved(self, vehicle: Vehicle) -> "RunSpec":
+        """This spec with its time step filled in for ``vehicle`` (the run's, from ``vehicle()``)."""
+        if self.timestep_s is not None:
+            return self
+        return dataclasses.replace(self, timestep_s=builder.timestep(vehicle))
 
 
 @dataclass
@@ -171,7 +181,7 @@ def run_controls(model: mujoco.MjModel, ri, speed_mps: float) -> np.ndarray:
     control[:, model.actuator("speed").id] = speed_mps
     for c, _, _ in builder.CORNERS:
         i = model.actuator(f"tyre_{c}").id
-        if model.actuator_trntype[i] == mujoco.mjtTrn.mjTRN_TENDON:  # rigid ring (its tilt: the anchors)
+        if ring.is_ring(model, c):  # rigid ring (its tilt: the anchors)
             control[:, i] = ring.normal_height(ri.height[c], ri.slope[c], ring.free_radius(model, c))
         else:
             control[:, i] = ri.height[c] + model.actuator_biasprm[i, 2] / -model.actuator_gainprm[i, 0] * ri.rate[c]
@@ -181,6 +191,7 @@ def run_controls(model: mujoco.MjModel, ri, speed_mps: float) -> np.ndarray:
 def prepare(vehicle: Vehicle, spec: RunSpec = RunSpec(), reference: Vehicle | None = None) -> PreparedRun:
     mjlog.install()  # MuJoCo's warnings to us, in every process (no MUJOCO_LOG.TXT in the user's folder)
     vehicle = spec.vehicle(vehicle)
+    spec = spec.resolved(vehicle)
     reference = spec.vehicle(reference) if reference is not None else None
     eq = equilibrium(vehicle, reference)
     nstep = int(round(spec.duration_s / spec.timestep_s))
@@ -199,15 +210,14 @@ def prepare(vehicle: Vehicle, spec: RunSpec = RunSpec(), reference: Vehicle | No
             j = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, f"{name}_{c}")
             if j >= 0:
                 data.qvel[model.jnt_dofadr[j]] = -v / r * float(model.jnt_axis[j][1])
-    control = np.hstack([run_controls(model, ri, v), np.zeros((nstep, 3 * model.nmocap))])
-    for c, axle_name, _ in builder.CORNERS:
-        if vehicle.axle(axle_name).tyre.model == "rigid_ring":
-            mocap = int(model.body(f"road_anchor_{c}").mocapid[0])
-            control[:, model.nu + 3 * mocap:model.nu + 3 * mocap + 3] = ring.anchor_path(
-                data.mocap_pos[mocap].copy(), v * t_ctrl, ri.slope[c])
-    data.ctrl[:] = control[0, :model.nu]
-    if model.nmocap:
-        data.mocap_pos[:] = control[0, model.nu:].reshape(-1, 3)
+    control = np.hstack([run_controls(model, ri, v), np.zeros((nstep, 7 * model.nmocap))])
+    nu, nm = model.nu, model.nmocap
+    for c, _, _ in builder.CORNERS:
+        if ring.is_ring(model, c):
+            k = int(model.body(f"road_anchor_{c}").mocapid[0])
+            control[:, nu + 3 * k:nu + 3 * k + 3], control[:, nu + 3 * nm + 4 * k:nu + 3 * nm + 4 * k + 4] = \
+                ring.anchor_path(data.mocap_pos[k].copy(), v * t_ctrl, ri.slope[c])
+    ring.set_inputs(model, data, control[0])
     mujoco.mj_forward(model, data)
     state = np.zeros(mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_FULLPHYSICS))
     mujoco.mj_getState(model, data, state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
@@ -216,7 +226,7 @@ def prepare(vehicle: Vehicle, spec: RunSpec = RunSpec(), reference: Vehicle | No
         name = model.sensor(i).name
         if name.startswith("length_"):
             refs[name] = float(data.sensordata[model.sensor_adr[i]])
-    cspec = int(mujoco.mjtState.mjSTATE_CTRL) | (int(mujoco.mjtState.mjSTATE_MOCAP_POS) if model.nmocap else 0)
+    cspec = int(mujoco.mjtState.mjSTATE_CTRL) | (ring.MOCAP_SPEC if model.nmocap else 0)
     return PreparedRun(spec, model, state, control[None], nstep, refs, data.sensordata.copy(), cspec)
 
 
@@ -280,10 +290,7 @@ def mark_stopped(prep: PreparedRun, state: np.ndarray, sd: np.ndarray) -> np.nda
 
 def apply_control(prep: PreparedRun, data: mujoco.MjData, step: int) -> None:
     """Set step ``step``'s inputs on ``data`` (ctrl, and the rigid rings' road anchors), as rollout does."""
-    row = prep.control[0, step]
-    data.ctrl[:] = row[:prep.model.nu]
-    if prep.model.nmocap:
-        data.mocap_pos[:] = row[prep.model.nu:].reshape(-1, 3)
+    ring.set_inputs(prep.model, data, prep.control[0, step])
 
 
 CHUNK_STEPS = 1000  # rollout steps per call (~40 ms of work): Ctrl-C is seen between chunks

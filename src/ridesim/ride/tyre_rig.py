@@ -208,17 +208,15 @@ def run(vehicle: Vehicle, axle_name: str, road_spec, speed_kph: float, duration_
     for name in ("wheel_spin", "belt_spin", "patch_spin"):
         d.qvel[m.jnt_dofadr[m.joint(f"{name}_rig").id]] = -v / rig.rolling_radius
     d.qvel[m.jnt_dofadr[m.joint("axle_x").id]] = -v
-    anchors = ring.anchor_path(d.mocap_pos[0].copy(), v * t, slope)
-    control = np.zeros((nstep, m.nu + 3))
+    control = np.zeros((nstep, m.nu + 7))
     control[:, m.actuator("tyre_rig").id] = ring.normal_height(height, slope, rig.ring.r0)
     control[:, m.actuator("speed").id] = v
-    control[:, m.nu:] = anchors
-    d.ctrl[:] = control[0, :m.nu]
-    d.mocap_pos[0] = anchors[0]
+    control[:, m.nu:m.nu + 3], control[:, m.nu + 3:] = ring.anchor_path(d.mocap_pos[0].copy(), v * t, slope)
+    ring.set_inputs(m, d, control[0])
     mujoco.mj_forward(m, d)
     state = np.zeros(mujoco.mj_stateSize(m, mujoco.mjtState.mjSTATE_FULLPHYSICS))
     mujoco.mj_getState(m, d, state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
-    spec = int(mujoco.mjtState.mjSTATE_CTRL) | int(mujoco.mjtState.mjSTATE_MOCAP_POS)
+    spec = int(mujoco.mjtState.mjSTATE_CTRL) | ring.MOCAP_SPEC
     _, sd = rollout.rollout(m, mujoco.MjData(m), state[None], control[None], control_spec=spec, nstep=nstep)
     sd = sd[0]
     if not np.isfinite(sd).all():
