@@ -49,7 +49,7 @@ def cli():
 
 @pytest.fixture(scope="session")
 def default_run(builtin):
-    """The paper's ride test on the built-in car (10 x 10 mm bar, 40 km/h, 3 s, 0.5 ms):
+    """The paper's ride test on the built-in car (10 x 10 mm bar, 40 km/h, 3 s, its own 0.8 ms step):
     ``(prepared run, sensordata, RunResult)``, run once per session."""
     from ridesim.ride import ride
 

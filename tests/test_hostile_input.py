@@ -308,7 +308,7 @@ def test_chunked_rollout_is_bitwise_one_rollout(builtin):
     import mujoco
     from mujoco import rollout
 
-    prep = ride.prepare(builtin, ride.RunSpec(duration_s=0.8))
+    prep = ride.prepare(builtin, ride.RunSpec(duration_s=1.0))
     state, sd = rollout.rollout(prep.model, mujoco.MjData(prep.model), prep.initial_state[None], prep.control,
                                 control_spec=prep.control_spec, nstep=prep.nstep)
     whole = ride.mark_stopped(prep, state[0], sd[0])

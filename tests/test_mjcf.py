@@ -23,6 +23,7 @@ import pytest
 import scipy.linalg
 
 from ridesim.model import modal
+from ridesim.ride import ride
 from ridesim.vehicle import vehicle
 from ridesim.model import builder, statics, vehicle_model
 
@@ -351,7 +352,8 @@ def test_quasi_static_toe_camber_match_the_kinematics_solver(quasi_static, built
 def test_link_closure_in_the_cleat_run(default_run, builtin):
     """Tendon-link lengths against the hardpoint link lengths (not the run's own start) and
     ball-joint anchor separation, every step of the 40 km/h 10 mm cleat run: < 0.05 mm (the
-    issue), and < 0.001 mm as the README states (the built-in car's envelope tyre, Euler)."""
+    issue), and < 0.025 mm as the README states (the built-in car's rigid rings at their 0.8 ms
+    step, whose equality time constant is 2 steps; < 0.001 mm with the envelope tyre at 0.5 ms)."""
     prep, sd, res = default_run
     model = prep.model
     worst = 0.0
@@ -372,9 +374,16 @@ def test_link_closure_in_the_cleat_run(default_run, builtin):
             worst = max(worst, float(gap.max()))
     assert n_links == 2 + 10
     assert worst < 5e-5, f"closure error {worst * 1e3:.4f} mm"
-    assert worst < 1e-6, f"README claims < 0.001 mm; found {worst * 1e3:.4f} mm"  # measured 0.0007
+    assert worst < 2.5e-5, f"README claims < 0.025 mm; found {worst * 1e3:.4f} mm"  # measured 0.0197
     assert res.max_link_violation_m < 5e-5
     # the run did load the linkage: the tyre loads swing by > 1 kN over the cleat
+    assert np.ptp(res.tyre_load_n["fr"]) > 1000.0
+
+
+def test_link_closure_with_the_envelope_tyre(builtin):
+    """The same run on the envelope tyre (Euler, 0.5 ms, equality time constant 1 ms): < 0.001 mm."""
+    res = ride.simulate(builtin, ride.RunSpec(tyre="envelope"))
+    assert res.max_link_violation_m < 1e-6, res.max_link_violation_m  # measured 0.0007 mm
     assert np.ptp(res.tyre_load_n["fr"]) > 1000.0
 
 

@@ -386,7 +386,7 @@ def test_rmsi_means_recomputed_from_the_saved_run(cli_runs):
 
 
 # --- 11. the JSON contract and the saved run; rest ---------------------------------------
-def test_simulate_json_and_saved_run_contract(cli_runs):
+def test_simulate_json_and_saved_run_contract(cli_runs, builtin):
     r, folder = cli_runs["a"]
     obj = _payload(r)
     assert {"road", "speed_kph", "rmsi_mean", "units", "time_history"} <= set(obj)
@@ -398,7 +398,8 @@ def test_simulate_json_and_saved_run_contract(cli_runs):
     assert path.resolve() == (folder / "run.npz").resolve() and path.exists()
     with np.load(path) as run:
         t = run["t"]
-        assert t.ndim == 1 and np.allclose(np.diff(t), 0.0005) and abs(t[-1] - 3.0) < 1e-9
+        step = builder.timestep(builtin)  # the model's own: 0.8 ms with the built-in rigid rings
+        assert t.ndim == 1 and np.allclose(np.diff(t), step) and abs(t[-1] - 3.0) < 1e-9
         for p in POSITIONS:
             assert run[f"acc_{p}"].shape == (len(t), 3), p
         w = run["window"]

@@ -1,5 +1,6 @@
 """The rigid-ring tyre's figures for the README: the cleat on the rig at 20/40/60 km/h, and the
-paper's test with rigid_ring against envelope (mean RMSI in z and x at the five positions).
+paper's test with rigid_ring against envelope (mean RMSI in z and x at the five positions), the
+ring at its own 0.8 ms step and at 0.5 and 0.25 ms.
 
 Usage: python tools/tyre_study.py [--json-out tyre_study.json] [--plot-dir docs]
 """
@@ -35,7 +36,8 @@ def main() -> None:
                               "front tyre on the rig: 10 x 10 mm bar at 40 km/h (rigid ring, built-in .tir)")
     print("\nthe paper's test (10 x 10 mm bar, 40 km/h, 3 s), mean RMSI (m/s^2):")
     cases = (("envelope", ride.RunSpec(tyre="envelope")), ("rigid_ring", ride.RunSpec(tyre="rigid_ring")),
-             ("rigid_ring dt 0.25 ms", ride.RunSpec(tyre="rigid_ring", timestep_s=0.00025)))
+             ("rigid_ring dt 0.5 ms", ride.RunSpec(tyre="rigid_ring", timestep_s=0.0005)),
+             ("rigid_ring dt 0.25 ms", ride.RunSpec(tyre="rigid_ring", timestep_s=0.00025)))  # its own step: 0.8 ms
     for name, spec in cases:
         t0 = time.perf_counter()
         res = ride.simulate(v, spec)
