@@ -594,10 +594,12 @@ def integrator(vehicle: Vehicle):
 def timestep(vehicle: Vehicle) -> float:
     """The model's own time step (s): 0.5 ms; 0.8 ms with a rigid-ring tyre.
 
-    implicitfast costs ~12 us a step more than Euler here (48 vs 31 us at nv 63 vs 47), so at
-    0.5 ms a rigid-ring run is slower than 12x real time; its stiff parts (the slip damper)
-    are implicit, so the step is set by accuracy: 0.75 ms changes the paper test's RMSI by
-    -1.2 % (z) and -0.6 % (x) against 0.5 ms (README, "Rigid ring: time step and speed")."""
+    implicitfast costs ~12 us a step more than Euler here (48 against 31 us at nv 63 against
+    47), so at 0.5 ms a rigid-ring run is slower than 12x real time; its stiff part (the slip
+    damper) is implicit, so the step is set by accuracy: at 0.8 ms the paper test's RMSI is
+    1.3-1.6 % (z) and 0-0.6 % (x) below a 0.5 ms run, 25 steps fill half an RMSI interval
+    (README, "Rigid ring against envelope on the paper's test").
+    """
     return RING_TIMESTEP_S if _has_ring(vehicle) else TIMESTEP_S
 
 
