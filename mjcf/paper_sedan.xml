@@ -686,7 +686,7 @@
     <general name="tyre_rl" site="contact_rl" refsite="road_anchor_rl" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="225380" biasprm="70318.6 -225380 -150"/>
     <general name="slip_rr" site="patch_centre_rr" refsite="road_origin" gear="1 0 0 0 -0.303631" biastype="affine" gainprm="0" biasprm="0 0 -5322.32"/>
     <general name="tyre_rr" site="contact_rr" refsite="road_anchor_rr" forcelimited="true" forcerange="0 1000000" gear="0 0 1" biastype="affine" gainprm="225380" biasprm="70318.6 -225380 -150"/>
-    <general name="speed" site="chassis_cg" ctrlrange="-60 60" gear="-1" biastype="affine" gainprm="20000" biasprm="0 0 -20000"/>
+    <general name="speed" site="chassis_cg" ctrlrange="-70.4444 70.4444" gear="-1" biastype="affine" gainprm="20000" biasprm="0 0 -20000"/>
   </actuator>
 
   <sensor>

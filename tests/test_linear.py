@@ -232,7 +232,6 @@ def test_a_road_that_lifts_a_tyre_is_flagged_not_refused(cli, tmp_path):
 
 @pytest.mark.parametrize("args, expect", [
     (("linear", "--speed", "0"), "speed_kph: found 0.0"),
-    (("linear", "--speed", "250"), "speed servo can hold"),
     (("linear", "--road", "iso9999:class=C"), "road kind"),
     (("linear", "--road", "bar"), "needs an iso8608 road"),
     (("linear", "--psd-csv", "x.csv"), "--psd-csv needs --road"),

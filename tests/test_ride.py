@@ -440,3 +440,23 @@ def test_cleat_run_is_physically_plausible(default_run, builtin):
     # and the cleat is what they feel: well above the static loads
     for c in CORNERS:
         assert res.tyre_load_n[c].max() > 1.2 * res.tyre_load_n[c][0], c
+
+
+def test_the_speed_servo_holds_the_fastest_run_it_accepts(builtin):
+    """At the 250 km/h RunSpec allows, the run starts at its set point: the servo is not clamped
+    (a clamped set point brakes the car with ~20 kN per m/s short of it)."""
+    top = ride.RUN_BOUNDS["speed_kph"][1]
+    prep = ride.prepare(builtin, ride.RunSpec(speed_kph=top, duration_s=0.3, settle_s=0.0))
+    data = mujoco.MjData(prep.model)
+    mujoco.mj_setState(prep.model, data, prep.initial_state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    ride.apply_control(prep, data, 0)
+    mujoco.mj_forward(prep.model, data)
+    speed = prep.model.actuator("speed").id
+    assert prep.model.actuator_ctrlrange[speed, 1] >= top / 3.6
+    assert abs(data.actuator_force[speed]) < 50.0, data.actuator_force[speed]
+    # so the linearised car at 250 km/h has the body bounce of every other speed (clamped: +11 %)
+    from ridesim.linear import linear
+
+    heave = {kph: next(m.hz for m in linear.modes(linear.prepare(builtin, ride.RunSpec(speed_kph=kph, tyre="envelope")))
+                       if m.name == "heave") for kph in (40.0, top)}
+    assert abs(heave[top] / heave[40.0] - 1.0) < 0.01, heave

@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from ridesim.roads import roads
 from ridesim.studies import ride_matrix, study, sweep
 from ridesim.design.design_matrix import axle_dps
 from ridesim.errors import UserError
@@ -438,6 +439,21 @@ def test_road_file_is_read_once_and_its_keys_are_parameters(tmp_path, builtin):
                                               for h in (10.0, 30.0)]
 
 
+
+
+def test_an_edited_road_file_gets_a_new_store_key(tmp_path, builtin):
+    """A csv/crg road's key carries the file's contents: edit the file and the run is not reused."""
+    path = tmp_path / "road.csv"
+    path.write_text("x_m,h_left_m,h_right_m\n0,0,0\n100,0,0\n")
+    base = builtin.to_toml()
+    for road in (f"csv:path={path}", {"kind": "csv", "path": str(path)}):
+        before = sweep.Task(base, {"road": road}).key
+        assert sweep.Task(base, {"road": road}).key == before
+        path.write_text("x_m,h_left_m,h_right_m\n0,0,0\n50,0.01,0.01\n100,0,0\n")
+        assert sweep.Task(base, {"road": road}).key != before
+        path.write_text("x_m,h_left_m,h_right_m\n0,0,0\n100,0,0\n")
+        assert sweep.Task(base, {"road": road}).key == before
+    assert roads.source_file("bar:height_mm=10") is None and roads.source_file({"kind": "bar"}) is None
 
 @pytest.mark.parametrize("executor", ["serial", "threads"])
 def test_a_diverging_run_is_a_failed_row_on_every_executor(builtin, executor):

@@ -35,6 +35,7 @@ import numpy as np
 
 from ridesim.errors import UserError
 from ridesim.model import elements, fe_modal, flexbody, meshes, ring
+from ridesim.vehicle import bounds
 from ridesim.vehicle.vehicle import Axle, Vehicle, si, si_rate, to_mm
 
 CORNERS = (("fl", "front", -1.0), ("fr", "front", 1.0), ("rl", "rear", -1.0), ("rr", "rear", 1.0))
@@ -45,6 +46,7 @@ STRUT_ROD_FRACTION = 0.1  # of the front carrier mass, carried by the strut rod 
 EQ_SOLREF = (0.001, 1.0)  # 1 ms time constant: MuJoCo's floor of 2 steps at 0.5 ms
 EQ_SOLIMP = (0.9999, 0.9999, 0.001, 0.5, 2.0)
 SPEED_GAIN_N_PER_MPS = 20000.0
+SERVO_RANGE_MPS = bounds.RUN["speed_kph"][1] / 3.6 + 1.0  # the servo holds every speed a run accepts
 DESIGN_SPEED_MPS = 40.0 / 3.6  # the rigid ring's slip damper in a generated model (a run sets its own)
 SENSOR_POSITIONS = ("driver", "floor", "steering", "vip", "passenger")
 # visual only (render.py): camera eye/target offsets from the body CG in the body frame (m)
@@ -545,7 +547,7 @@ class _Builder:
         act.biastype = mujoco.mjtBias.mjBIAS_AFFINE
         act.gainprm[0] = SPEED_GAIN_N_PER_MPS
         act.biasprm[:3] = [0.0, 0.0, -SPEED_GAIN_N_PER_MPS]
-        act.ctrlrange = [-60.0, 60.0]
+        act.ctrlrange = [-SERVO_RANGE_MPS, SERVO_RANGE_MPS]
 
     def _sensors(self):
         s = self.spec

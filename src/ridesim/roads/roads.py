@@ -470,6 +470,20 @@ def _parse_spec_string(spec: str) -> tuple[str, dict]:
     return kind, values
 
 
+def source_file(spec: dict | str) -> str | None:
+    """The file a ``csv`` or ``crg`` road spec reads (as written in it), else None; never raises."""
+    try:
+        if isinstance(spec, str):
+            kind, values = _parse_spec_string(spec)
+        elif isinstance(spec, dict):
+            kind, values = spec.get("kind"), spec
+        else:
+            return None
+    except RoadError:
+        return None
+    return str(values["path"]) if str(kind).strip().lower() in ("csv", "crg") and "path" in values else None
+
+
 def road_from_spec(spec: dict | str) -> Road:
     """Build a road from a TOML table ({kind="bar", height_mm=10, ...}) or a CLI string ("bar:height_mm=10").
 

@@ -38,6 +38,7 @@ import numpy as np
 from ridesim import __version__, inputs, interrupts
 from ridesim.errors import UserError
 from ridesim.files import write_text
+from ridesim.roads import roads
 from ridesim.vehicle.vehicle import to_mm
 
 EXECUTORS = ("serial", "threads", "processes", "dask")
@@ -65,8 +66,19 @@ class Task:
                 "version": __version__}
         if self.kinematics:  # only then, so ride-only keys stay as they were
             what["kinematics"] = list(self.kinematics)
+        road_file = roads.source_file(self.run["road"]) if self.run and "road" in self.run else None
+        if road_file is not None:  # a csv/crg road: its contents, so an edited file is run again
+            what["road_file_sha256"] = _file_digest(road_file)
         blob = json.dumps(what, sort_keys=True)
         return hashlib.sha256(blob.encode()).hexdigest()[:32]
+
+
+def _file_digest(path: str) -> str:
+    """sha256 of a file's bytes ("unreadable" if it cannot be read: the run then reports why)."""
+    try:
+        return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+    except OSError:
+        return "unreadable"
 
 
 def outputs_of(result) -> dict[str, float]:
