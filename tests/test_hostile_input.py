@@ -99,7 +99,7 @@ def test_preloads_that_do_not_converge_name_file_and_key(car_text, monkeypatch):
     """Was: 'spring preloads did not converge' naming no file and no key."""
     from ridesim.model import statics
 
-    monkeypatch.setattr(statics, "MAX_ROUNDS", 1)
+    monkeypatch.setattr(statics, "MAX_ITERATIONS", 1)
     monkeypatch.setattr(statics, "STROKE_TOL_MM", 1e-12)
     with pytest.raises(statics.StaticsError, match=r"^car\.toml: axles\.front\.spring, axles\.rear\.spring: "
                        "spring preloads did not converge"):

@@ -123,8 +123,9 @@ def _core_less(vehicle: Vehicle, m_tot: float, cg: np.ndarray, i_tot: np.ndarray
 
 class _Builder:
     def __init__(self, vehicle: Vehicle, with_suspension: bool, coupling, preloads: Preloads | None,
-                 road=None, speed_mps: float = DESIGN_SPEED_MPS):
+                 road=None, speed_mps: float = DESIGN_SPEED_MPS, textures: bool = True):
         self.v = vehicle
+        self.textures = textures
         self.spec = mujoco.MjSpec()
         self.with_suspension = with_suspension
         self.coupling = coupling
@@ -197,18 +198,20 @@ class _Builder:
 
     def _road(self):
         s = self.spec
-        s.add_texture(name="grid", type=mujoco.mjtTexture.mjTEXTURE_2D, builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER,
-                      width=512, height=512, rgb1=[0.36, 0.36, 0.38], rgb2=[0.27, 0.27, 0.29])
-        s.add_texture(name="sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX, builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT,
-                      width=512, height=3072, rgb1=[0.45, 0.62, 0.85], rgb2=[0.92, 0.95, 1.0])
-        # 1 m squares (texuniform: repeats per metre), so the road shows the car's speed on video
-        mat = s.add_material(name="asphalt", texrepeat=[0.5, 0.5], texuniform=True)
-        mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = "grid"
+        if self.textures:  # visual only; MuJoCo's compile of these builtin textures is ~13 ms of ~15
+            s.add_texture(name="grid", type=mujoco.mjtTexture.mjTEXTURE_2D, builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER,
+                          width=512, height=512, rgb1=[0.36, 0.36, 0.38], rgb2=[0.27, 0.27, 0.29])
+            s.add_texture(name="sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
+                          builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT, width=512, height=3072,
+                          rgb1=[0.45, 0.62, 0.85], rgb2=[0.92, 0.95, 1.0])
+            # 1 m squares (texuniform: repeats per metre), so the road shows the car's speed on video
+            mat = s.add_material(name="asphalt", texrepeat=[0.5, 0.5], texuniform=True)
+            mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = "grid"
         s.worldbody.add_light(name="sun", pos=[0, 0, 20], dir=[0.3, 0.2, -1],
                               type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, castshadow=False)
         s.worldbody.add_site(name="road_origin", size=[0.01] * 3)
         s.worldbody.add_geom(name="road", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[200, 10, 0.1],
-                             material="asphalt", contype=0, conaffinity=0)
+                             material="asphalt" if self.textures else "", contype=0, conaffinity=0)
         if self.road is not None:
             self._road_features()
 
@@ -300,7 +303,8 @@ class _Builder:
         spring = axle.spring
         slide.stiffness = [si_rate(spring.rate_n_per_mm), 0.0, 0.0]
         slide.damping = [spring.damping_ns_per_m, 0.0, 0.0]
-        slide.springref = -self.preloads.spring_n.get(c, 0.0) / si_rate(spring.rate_n_per_mm)
+        ref0, per_n = spring_reference(axle, sign)
+        slide.springref = ref0 + per_n * self.preloads.spring_n.get(c, 0.0)
         elements.line_elements(self.spec, c, axle, (mujoco.mjtTrn.mjTRN_JOINT, f"strut_{c}", -1.0),
                                float(np.linalg.norm(top - low)))
         self._carrier_inertial(car, (1.0 - STRUT_ROD_FRACTION) * m["carrier_kg"], m["carrier_inertia_kgm2"])
@@ -351,7 +355,8 @@ class _Builder:
         t.wrap_site(f"spring_lower_{c}")
         t.wrap_site(f"spring_upper_{c}")
         k = si_rate(axle.spring.rate_n_per_mm)
-        free = float(np.linalg.norm(up - lo)) + self.preloads.spring_n.get(c, 0.0) / k
+        ref0, per_n = spring_reference(axle, sign)
+        free = ref0 + per_n * self.preloads.spring_n.get(c, 0.0)
         t.stiffness = [k, 0.0, 0.0]
         t.damping = [axle.spring.damping_ns_per_m, 0.0, 0.0]
         t.springlength = [free, free]
@@ -605,6 +610,17 @@ def timestep(vehicle: Vehicle) -> float:
     return RING_TIMESTEP_S if _has_ring(vehicle) else TIMESTEP_S
 
 
+def spring_reference(axle: Axle, sign: float) -> tuple[float, float]:
+    """(ref0, per_n): the linear spring's reference (m) is ref0 + per_n x the preload (N,
+    compression) at design; the McPherson strut slide's springref, else the spring tendon's free
+    length. The builder and the statics both set it so (bitwise the same model)."""
+    k = si_rate(axle.spring.rate_n_per_mm)
+    if axle.template.name == "mcpherson":
+        return 0.0, -1.0 / k
+    lo, up = (si(mirror(axle.hardpoints[p], sign)) for p in ("spring_lower", "spring_upper"))
+    return float(np.linalg.norm(up - lo)), 1.0 / k
+
+
 def static_load(vehicle: Vehicle, axle_name: str) -> float:
     """Static tyre load (N) of one wheel of an axle, from rigid statics (as statics.corner_loads)."""
     from ridesim.model import statics
@@ -627,10 +643,13 @@ def build_body_only(vehicle: Vehicle, coupling=None):
     return b.build(), b
 
 
-def build(vehicle: Vehicle, preloads: Preloads | None = None, road=None, speed_mps: float = DESIGN_SPEED_MPS):
-    """Full vehicle spec, builder state (lumps, assets). Preloads None: unloaded springs."""
+def build(vehicle: Vehicle, preloads: Preloads | None = None, road=None, speed_mps: float = DESIGN_SPEED_MPS,
+          textures: bool = True):
+    """Full vehicle spec, builder state (lumps, assets). Preloads None: unloaded springs.
+    ``textures``: the road's and the sky's (for rendering only; the physics is the same without)."""
     coupling = None if fe_modal.is_fe(vehicle) else modal_coupling(vehicle)
-    b = _Builder(vehicle, with_suspension=True, coupling=coupling, preloads=preloads, road=road, speed_mps=speed_mps)
+    b = _Builder(vehicle, with_suspension=True, coupling=coupling, preloads=preloads, road=road, speed_mps=speed_mps,
+                 textures=textures)
     return b.build(), b
 
 

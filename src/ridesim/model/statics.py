@@ -1,10 +1,14 @@
 """Static equilibrium: spring preloads that put every wheel at zero stroke on a flat road.
 
 First estimate from rigid statics (axle loads from the CG) and the kinematic motion
-ratio; then settle the compiled model on a flat road and correct each corner's preload
-by spring rate x motion ratio x the stroke it settled at, until every stroke is within
-``STROKE_TOL_MM``. The settled state becomes the keyframe ``settled``, the start of
-every run.
+ratio; then the compiled model's exact static state: Newton's method on MuJoCo's own
+accelerations at rest (qacc = 0 at qvel = 0, the road flat) with the preloads that
+ridesim sets as unknowns beside the pose and a zero stroke at each of those wheels as the
+extra equations (Jacobian by forward differences of mj_forward). It starts from the design
+position, or from a nearby design's equilibrium (a DP study), and, if Newton does not
+converge from there, from where a damped settle on the flat road comes to rest. The
+result is static to ``STATIC_ACC_TOL`` (no settling residue rings the body in a run) and a
+smooth function of the design. It becomes the keyframe ``settled``, the start of every run.
 """
 from __future__ import annotations
 
@@ -19,10 +23,16 @@ from ridesim.model import builder, elements
 from ridesim.design.performance import study_travel
 from ridesim.vehicle.vehicle import Vehicle, si, si_rate, to_mm
 
-STROKE_TOL_MM = 0.3
-SETTLE_S = 1.5
+STROKE_TOL_MM = 1e-6  # every auto-preloaded wheel this close to zero stroke
+STATIC_ACC_TOL = 1e-6  # m/s^2 (rad/s^2): the largest |qacc| of a static state (rounding leaves ~1e-9)
+MAX_ITERATIONS = 12  # Newton iterations from one start (the built-in car: 4 from the design position)
+LINE_SEARCH_HALVINGS = 8
+FD_EPS = 1e-6  # Jacobian step: m or rad in MuJoCo's tangent space, m of spring reference length
+RCOND = 1e-9  # singular values below this (relative): the motions nothing resists (position and heading
+# on the flat road, wheel spin angles; ~1e-14 from rounding, the softest real one ~5e-5), not moved
+SETTLE_S = 1.5  # the damped settle that gives Newton another start, up to SETTLE_ROUNDS times
+SETTLE_ROUNDS = 4
 SETTLE_DAMPING_FACTOR = 6.0  # extra damping while settling (restored afterwards)
-MAX_ROUNDS = 6
 
 
 class StaticsError(UserError):
@@ -85,6 +95,15 @@ def first_estimate(vehicle: Vehicle) -> builder.Preloads:
                     f"the wheel would sit at {stroke:+.0f} mm (wheel rate {wheel_rate:.1f} N/mm), outside the "
                     f"travel {lo:g}..{hi:g} mm; expected a preload that carries the load within the travel")
             f = given
+        else:  # ridesim sets the preload: a coil cannot be compressed by more than its own length
+            installed = float(np.linalg.norm(np.subtract(*(axle.hardpoints[p] for p in axle.template.spring_points))))
+            squeeze = f / axle.spring.rate_n_per_mm
+            if squeeze >= installed:
+                raise StaticsError(
+                    f"{vehicle.origin}: axles.{axle_name}.spring.rate_n_per_mm: found {axle.spring.rate_n_per_mm:g} N/mm; "
+                    f"the static load needs a preload of about {f:.0f} N, a spring compressed by {squeeze:.0f} mm, "
+                    f"more than its installed length of {installed:.0f} mm; expected a spring stiff enough to carry "
+                    "the car")
         out.spring_n[c] = f
     return out
 
@@ -124,53 +143,157 @@ def settle(model: mujoco.MjModel, data: mujoco.MjData, seconds: float = SETTLE_S
     mujoco.mj_forward(model, data)
 
 
-def equilibrate(vehicle: Vehicle, model: mujoco.MjModel, preloads: builder.Preloads,
-                start_qpos: np.ndarray | None = None, settle_s: float = SETTLE_S,
-                fixed_rounds: int | None = None):
-    """Adjust the compiled model's spring references in place; return (data, strokes, preloads).
+class _Statics:
+    """The static residual of a compiled car at rest on a flat road (controls 0) as a function of
+    its pose and of the auto-set spring preloads, and Newton's method on it.
 
-    ``start_qpos``: where each settling round starts (default: the design position).
-    ``fixed_rounds``: always run exactly this many rounds (then the result is a smooth
-    function of the design, which finite-difference studies need); else stop at tolerance.
+    Residual: the generalised forces M qacc (N, N m; zero at rest iff qacc is) and, per corner
+    whose preload ridesim sets, k x the wheel stroke (N). Unknowns: the pose in MuJoCo's tangent
+    space (m, rad) and each such preload as F / k (m). The spring reference is written from F by
+    builder.spring_reference, so a model built with the result's preloads is this one bitwise.
     """
-    data = mujoco.MjData(model)
-    slots = {c: _spring_slot(model, c, vehicle.axle(a).template.name) for c, a, _ in builder.CORNERS}
-    auto = {c: vehicle.axle(a).spring.preload_n is None for c, a, _ in builder.CORNERS}
-    mrs = {a: design_motion_ratio(vehicle.axle(a)) for a in ("front", "rear")}
-    rounds = fixed_rounds or MAX_ROUNDS
-    for r in range(rounds):
-        mujoco.mj_resetData(model, data)
-        if start_qpos is not None:
-            data.qpos[:] = start_qpos
-        mujoco.mj_forward(model, data)
-        settle(model, data, settle_s)
-        if not np.all(np.isfinite(data.qpos)) or data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number:
-            raise StaticsError(f"{vehicle.origin}: axles.*.spring, axles.*.tyre, masses: the car does not settle on "
-                               "a flat road (the simulation diverged); expected springs, tyres and masses that "
-                               "carry the car")
-        s = strokes_mm(model, data, vehicle)
-        converged = all(abs(v) < STROKE_TOL_MM or not auto[c] for c, v in s.items())
-        if r == rounds - 1 or (converged and fixed_rounds is None):
-            if converged:
-                return data, s, preloads
-            break
-        for c, axle_name, _ in builder.CORNERS:
-            if not auto[c]:
-                continue
-            axle = vehicle.axle(axle_name)
-            k = si_rate(axle.spring.rate_n_per_mm)
-            df = k * mrs[axle_name] * float(si(s[c]))
-            preloads.spring_n[c] += df
-            kind, i = slots[c]
+
+    def __init__(self, vehicle: Vehicle, model: mujoco.MjModel, preloads: builder.Preloads):
+        self.v, self.model = vehicle, model
+        self.data = mujoco.MjData(model)
+        self.corners = [c for c, a, _ in builder.CORNERS if vehicle.axle(a).spring.preload_n is None]
+        self.slots = {c: _spring_slot(model, c, vehicle.axle(a).template.name) for c, a, _ in builder.CORNERS}
+        self.rate = np.array([si_rate(vehicle.axle(a).spring.rate_n_per_mm) for c, a, _ in builder.CORNERS
+                              if c in self.corners])
+        self.preloads = dict(preloads.spring_n)
+        self.refs = {c: builder.spring_reference(vehicle.axle(a), sign) for c, a, sign in builder.CORNERS}
+        self.stroke_adr = {c: int(model.sensor_adr[model.sensor(f"wheel_pos_{c}").id]) + 2 for c in self.corners}
+        self.design_z = {c: float(si(builder.mirror(vehicle.axle(a).hardpoints["wheel_centre"], sign))[2])
+                         for c, a, sign in builder.CORNERS}
+
+    def set_preloads(self, f: np.ndarray) -> None:
+        for c, fc in zip(self.corners, f):
+            self.preloads[c] = float(fc)
+        for c, _, _ in builder.CORNERS:
+            kind, i = self.slots[c]
+            ref0, per_n = self.refs[c]
+            ref = ref0 + per_n * self.preloads[c]
             if kind == "joint":
-                model.qpos_spring[i] = -preloads.spring_n[c] / k
+                self.model.qpos_spring[i] = ref
             else:
-                model.tendon_lengthspring[i] += df / k
-    bad = sorted({a for c, a, _ in builder.CORNERS if auto[c] and not abs(s[c]) < STROKE_TOL_MM})
-    keys = ", ".join(f"axles.{a}.spring" for a in bad) or "axles.*.spring"
-    raise StaticsError(f"{vehicle.origin}: {keys}: spring preloads did not converge to zero stroke (strokes "
-                       f"{ {c: round(float(v), 2) for c, v in s.items()} } mm); expected a spring rate and "
-                       "geometry that hold the car near the design position")
+                self.model.tendon_lengthspring[i] = ref
+
+    def residual(self, qpos: np.ndarray, f: np.ndarray) -> np.ndarray:
+        model, d = self.model, self.data
+        self.set_preloads(f)
+        d.qpos[:] = qpos
+        d.qvel[:] = 0.0
+        d.ctrl[:] = 0.0
+        mujoco.mj_forward(model, d)
+        force = np.zeros(model.nv)
+        mujoco.mj_mulM(model, d, force, d.qacc)
+        stroke = [d.sensordata[self.stroke_adr[c]] - self.design_z[c] for c in self.corners]
+        return np.concatenate([force, self.rate * np.array(stroke)])
+
+    def jacobian(self, qpos: np.ndarray, f: np.ndarray, r: np.ndarray) -> np.ndarray:
+        """Forward differences (FD_EPS in each tangent direction and in each F / k)."""
+        nv = self.model.nv
+        jac = np.empty((r.size, nv + len(f)))
+        for j in range(nv):
+            q = qpos.copy()
+            dq = np.zeros(nv)
+            dq[j] = FD_EPS
+            mujoco.mj_integratePos(self.model, q, dq, 1.0)
+            jac[:, j] = (self.residual(q, f) - r) / FD_EPS
+        for j in range(len(f)):
+            fj = f.copy()
+            fj[j] += FD_EPS * self.rate[j]
+            jac[:, nv + j] = (self.residual(qpos, fj) - r) / FD_EPS
+        return jac
+
+    def converged(self) -> bool:
+        """At rest (every |qacc| below STATIC_ACC_TOL) with the set preloads' wheels at zero stroke."""
+        d = self.data
+        strokes = [abs(d.sensordata[self.stroke_adr[c]] - self.design_z[c]) for c in self.corners]
+        return bool(np.max(np.abs(d.qacc)) < STATIC_ACC_TOL and max(strokes, default=0.0) < si(STROKE_TOL_MM))
+
+    def newton(self, qpos: np.ndarray) -> tuple[np.ndarray, bool]:
+        """Newton's method from ``qpos`` (and the current preloads), a backtracking line search on
+        |residual|; the least-squares step leaves the motions that nothing resists (the car's
+        position and heading on the flat road, the wheels' spin angles) where they are. Returns
+        (qpos, converged)."""
+        nv = self.model.nv
+        q = qpos.copy()
+        f = np.array([self.preloads[c] for c in self.corners])
+        r = self.residual(q, f)
+        for _ in range(MAX_ITERATIONS):
+            if not np.all(np.isfinite(r)):
+                return q, False
+            if self.converged():
+                return q, True
+            step = np.linalg.lstsq(self.jacobian(q, f, r), -r, rcond=RCOND)[0]
+            size, n0 = 1.0, np.linalg.norm(r)
+            for _ in range(LINE_SEARCH_HALVINGS):
+                qt = q.copy()
+                mujoco.mj_integratePos(self.model, qt, size * step[:nv], 1.0)
+                ft = f + size * step[nv:] * self.rate
+                rt = self.residual(qt, ft)
+                if np.linalg.norm(rt) < n0:
+                    break
+                size *= 0.5
+            else:
+                self.residual(q, f)
+                return q, self.converged()
+            q, f, r = qt, ft, rt
+        return q, self.converged()
+
+
+def equilibrate(vehicle: Vehicle, model: mujoco.MjModel, preloads: builder.Preloads,
+                start_qpos: np.ndarray | None = None):
+    """Solve the compiled model's static state in place (its spring references too); return
+    (data, strokes, preloads).
+
+    Newton's method (``_Statics``) from ``start_qpos`` (default: the design position); if it does
+    not converge from there, from the states a damped settle on the flat road passes through
+    (every ``SETTLE_S``, up to ``SETTLE_ROUNDS`` times).
+    """
+    st = _Statics(vehicle, model, preloads)
+    q, ok = st.newton(model.qpos0 if start_qpos is None else start_qpos)
+    if not ok:  # far from rest at the start: force-element kinks on the way, a soft bushing's long creep
+        st.set_preloads([preloads.spring_n[c] for c in st.corners])
+        d = mujoco.MjData(model)
+        if start_qpos is not None:
+            d.qpos[:] = start_qpos
+        mujoco.mj_forward(model, d)
+        for _ in range(SETTLE_ROUNDS):
+            settle(model, d)
+            if not np.all(np.isfinite(d.qpos)) or d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number:
+                break
+            q, ok = st.newton(d.qpos.copy())
+            if ok:
+                break
+            st.set_preloads([preloads.spring_n[c] for c in st.corners])
+    d = st.data
+    if not np.all(np.isfinite(d.qpos)) or not np.all(np.isfinite(d.qacc)):
+        raise StaticsError(f"{vehicle.origin}: axles.*.spring, axles.*.tyre, masses: the car does not settle on "
+                           "a flat road (the simulation diverged); expected springs, tyres and masses that "
+                           "carry the car")
+    s = strokes_mm(model, d, vehicle)
+    if not ok:
+        bad = sorted({a for c, a, _ in builder.CORNERS if c in st.corners and not abs(s[c]) < STROKE_TOL_MM})
+        if bad:
+            keys = ", ".join(f"axles.{a}.spring" for a in bad)
+            raise StaticsError(f"{vehicle.origin}: {keys}: spring preloads did not converge to zero stroke (strokes "
+                               f"{ {c: round(float(v), 4) for c, v in s.items()} } mm); expected a spring rate and "
+                               "geometry that hold the car near the design position")
+        check_static(vehicle, model, d)  # the wheels are at zero stroke but the car is not at rest: raises
+    return d, s, builder.Preloads(dict(st.preloads))
+
+
+def check_static(vehicle: Vehicle, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+    """Refuse a state (after mj_forward at rest) that is not static: some |qacc| >= STATIC_ACC_TOL."""
+    i = int(np.argmax(np.abs(data.qacc)))
+    if abs(data.qacc[i]) < STATIC_ACC_TOL:
+        return
+    joint = model.joint(int(model.dof_jntid[i])).name
+    raise StaticsError(f"{vehicle.origin}: axles.*.spring, axles.*.tyre, masses: the car is not at rest on a flat "
+                       f"road (an acceleration of {abs(data.qacc[i]):.3g} m/s^2 or rad/s^2 at joint {joint!r}, "
+                       f"expected below {STATIC_ACC_TOL:g}); expected springs, tyres and masses that carry the car")
 
 
 @dataclass
@@ -181,29 +304,20 @@ class Equilibrium:
     tyre_loads_n: dict[str, float]
 
 
-WARM_SETTLE_S = 0.6
-WARM_ROUNDS = 2
-
-
 def solve(vehicle: Vehicle, model: mujoco.MjModel, preloads: builder.Preloads,
           warm: Equilibrium | None = None) -> Equilibrium:
-    """Settle ``model`` (built with ``preloads``) at zero stroke. With ``warm`` (the
-    equilibrium of a nearby design, whose preloads the model was built with) each round
-    starts from its settled state, settles for a shorter time, and a fixed number of
-    rounds is run."""
-    preloads = builder.Preloads(dict(preloads.spring_n))
-    if warm is None:
-        data, strokes, preloads = equilibrate(vehicle, model, preloads)
-    else:
-        data, strokes, preloads = equilibrate(vehicle, model, preloads, warm.qpos, WARM_SETTLE_S, WARM_ROUNDS)
+    """The static state of ``model`` (built with ``preloads``) with every auto-preloaded wheel at
+    zero stroke. With ``warm`` (the equilibrium of a nearby design, whose preloads the model was
+    built with) Newton starts from its state."""
+    data, strokes, preloads = equilibrate(vehicle, model, preloads, None if warm is None else warm.qpos)
     loads = {c: float(data.actuator_force[model.actuator(f"tyre_{c}").id]) for c, _, _ in builder.CORNERS}
     return Equilibrium(preloads, strokes, data.qpos.copy(), loads)
 
 
 def flat_road(vehicle: Vehicle, warm: Equilibrium | None = None) -> Equilibrium:
-    """Build the car (first-estimate preloads, or ``warm``'s), compile and settle it."""
+    """Build the car (first-estimate preloads, or ``warm``'s), compile and solve its static state."""
     preloads = warm.preloads if warm is not None else first_estimate(vehicle)
-    spec, _ = builder.build(vehicle, preloads)
+    spec, _ = builder.build(vehicle, preloads, textures=False)
     model = spec.compile()
     elements.check_step(model, vehicle)
     return solve(vehicle, model, preloads, warm)
