@@ -12,6 +12,9 @@ def bar(total: int, label: str, unit: str = "run", enabled: bool = True, stream=
     """A tqdm bar of ``total`` steps on ``stream`` (default stderr); disabled off a terminal."""
     from tqdm import tqdm
 
+    # no monitor thread (tqdm starts one with its first bar, even a disabled one): with a thread
+    # running, a process pool cannot fork (studies.sweep._mp_context) and pays a forkserver's start
+    tqdm.monitor_interval = 0
     stream = sys.stderr if stream is None else stream
     try:
         tty = bool(stream.isatty())

@@ -1,6 +1,8 @@
 """Visual meshes (trimesh) for the generated model: tyre torus, body shell. No collision."""
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 import trimesh
 
@@ -11,6 +13,7 @@ def _stl(mesh: trimesh.Trimesh) -> bytes:
     return mesh.export(file_type="stl")
 
 
+@lru_cache(maxsize=8)  # the same few sizes for every car of a study
 def tyre(radius_m: float, width_m: float) -> tuple[str, bytes]:
     """Torus-like tyre around the Y (spin) axis; file name encodes its size (mm)."""
     tube = 0.5 * width_m
@@ -24,7 +27,11 @@ def body_shell(vehicle) -> tuple[str, bytes]:
     """A rounded box spanning the wheelbase with overhangs, at the body's height, in the body frame."""
     xf = vehicle.axle("front").hardpoints["wheel_centre"][0]
     xr = vehicle.axle("rear").hardpoints["wheel_centre"][0]
-    half_track = vehicle.axle("front").hardpoints["wheel_centre"][1]
+    return _shell(float(xf), float(xr), float(vehicle.axle("front").hardpoints["wheel_centre"][1]))
+
+
+@lru_cache(maxsize=8)
+def _shell(xf: float, xr: float, half_track: float) -> tuple[str, bytes]:
     length, width, height = (xr - xf) + 1900.0, 2.0 * half_track + 150.0, 1000.0
     centre = np.array([(xf + xr) / 2.0 + 100.0, 0.0, 550.0])
     lower = trimesh.creation.box(extents=si([length, width, 0.55 * height]))

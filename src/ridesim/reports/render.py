@@ -346,7 +346,7 @@ def render_run(vehicle, run_spec, output: str | Path, spec: RenderSpec = RenderS
 
         if log:
             log(f"OpenGL: {backend} ({gl_renderer})")
-        prep = ride.prepare(vehicle, run_spec)
+        prep = ride.prepare(vehicle, run_spec, textures=True)
         model, dt = prep.model, prep.spec.timestep_s
         if kind == "png":
             at = prep.nstep * dt if spec.at_s is None else spec.at_s

@@ -21,7 +21,7 @@ from ridesim.ride import metrics
 from ridesim.vehicle import bounds
 from ridesim.errors import UserError
 from ridesim.files import atomic_path
-from ridesim.model import builder, ring, statics, vehicle_model
+from ridesim.model import builder, elements, ring, statics
 from ridesim.ride.road_input import road_input
 from ridesim.vehicle.vehicle import TYRE_MODELS, Vehicle, si, to_mm
 
@@ -134,18 +134,41 @@ class RunResult:
 _EQUILIBRIA: dict[str, statics.Equilibrium] = {}
 
 
+def _equilibrium_key(vehicle: Vehicle, reference: Vehicle | None) -> str:
+    blob = vehicle.to_toml() + "\0" + (reference.to_toml() if reference is not None else "")
+    return hashlib.sha256(blob.encode()).hexdigest()  # cold and warm-started are different starts
+
+
 def equilibrium(vehicle: Vehicle, reference: Vehicle | None = None) -> statics.Equilibrium:
     """Flat-road static equilibrium of a vehicle, computed once per process.
 
     ``reference``: a nearby design (e.g. the unperturbed car of a DP study) whose own
     equilibrium warm-starts this one; deterministic, since the reference's is.
     """
-    blob = vehicle.to_toml() + "\0" + (reference.to_toml() if reference is not None else "")
-    key = hashlib.sha256(blob.encode()).hexdigest()  # cold and warm-started are different results
+    key = _equilibrium_key(vehicle, reference)
     if key not in _EQUILIBRIA:
         warm = equilibrium(reference) if reference is not None else None
         _EQUILIBRIA[key] = statics.flat_road(vehicle, warm)
     return _EQUILIBRIA[key]
+
+
+def _run_model(vehicle: Vehicle, reference: Vehicle | None, road, speed_mps: float, textures: bool):
+    """The run's compiled model (road, speed) at its flat-road equilibrium: (model, equilibrium).
+
+    One build and compile: a car whose equilibrium is not known yet is solved on this very model
+    (the road and the speed do not enter the statics: the road is the tyres' control, flat here,
+    and damping does nothing at rest), which is the model statics.flat_road would solve bitwise."""
+    key = _equilibrium_key(vehicle, reference)
+    eq = _EQUILIBRIA.get(key)
+    warm = None if eq is not None or reference is None else equilibrium(reference)
+    preloads = eq.preloads if eq is not None else warm.preloads if warm is not None else \
+        statics.first_estimate(vehicle)
+    spec, _ = builder.build(vehicle, preloads, road=road, speed_mps=speed_mps, textures=textures)
+    model = spec.compile()
+    if eq is None:
+        elements.check_step(model, vehicle)
+        eq = _EQUILIBRIA[key] = statics.solve(vehicle, model, preloads, warm)
+    return model, eq
 
 
 @dataclass
@@ -188,21 +211,23 @@ def run_controls(model: mujoco.MjModel, ri, speed_mps: float) -> np.ndarray:
     return control
 
 
-def prepare(vehicle: Vehicle, spec: RunSpec = RunSpec(), reference: Vehicle | None = None) -> PreparedRun:
+def prepare(vehicle: Vehicle, spec: RunSpec = RunSpec(), reference: Vehicle | None = None,
+            textures: bool = False) -> PreparedRun:
+    """The run's model, state and controls (``textures``: the road's and sky's, for a video)."""
     mjlog.install()  # MuJoCo's warnings to us, in every process (no MUJOCO_LOG.TXT in the user's folder)
     vehicle = spec.vehicle(vehicle)
     spec = spec.resolved(vehicle)
     reference = spec.vehicle(reference) if reference is not None else None
-    eq = equilibrium(vehicle, reference)
     nstep = int(round(spec.duration_s / spec.timestep_s))
     t_ctrl = np.arange(nstep) * spec.timestep_s
     v = spec.speed_mps
     ri = road_input(vehicle, spec.road, v, t_ctrl)
-    vm = vehicle_model.build_vehicle_model(vehicle, road=ri.road, equilibrium=eq, speed_mps=v)
-    model = vm.model
+    model, eq = _run_model(vehicle, reference, ri.road, v, textures)
+    data = mujoco.MjData(model)
+    data.qpos[:] = eq.qpos
+    mujoco.mj_forward(model, data)
+    statics.check_static(vehicle, model, data)  # at rest there, as the statics left it
     model.opt.timestep = spec.timestep_s
-    data = vm.settled_data()
-    data.qvel[:] = 0.0
     data.qvel[0] = -v  # the whole car moves forward (-X); relative DOFs stay at rest
     for c, axle_name, _ in builder.CORNERS:
         r = rolling_radius_m(vehicle, axle_name)

@@ -157,8 +157,12 @@ class Axle:
     @property
     def design_contact_mm(self) -> np.ndarray:
         """Contact centre at design: the lowest point of the wheel circle (DESIGN.md section 1)."""
-        c = self.corner()
-        return c.contact_centre(c.linkage.design_poses(np.zeros(1)), c.spin_axis0[None])[0]
+        p = self.__dict__.get("_design_contact_mm")  # the axle is immutable: solved once, a copy each time
+        if p is None:
+            c = self.corner()
+            p = c.contact_centre(c.linkage.design_poses(np.zeros(1)), c.spin_axis0[None])[0]
+            object.__setattr__(self, "_design_contact_mm", p)
+        return p.copy()
 
     def corner(self) -> Corner:
         hp = {k: np.array(v) for k, v in self.hardpoints.items() if k != "tyre_contact"}
