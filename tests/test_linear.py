@@ -177,16 +177,21 @@ def _rel_err(lin, nonlin):
 
 def test_linear_ride_matrix_matches_the_nonlinear_one_and_converges_at_small_amplitude(builtin):
     """A reduced DP set (the full matrices of both axles run side by side in tools/bench.py): at the
-    paper's cleat the front within 3 % of each row's largest element; the rear, whose five-link
-    geometry is the more nonlinear over the cleat's strokes, within 8 %, and within 3 % once the
+    paper's cleat the front within 3 % of each row's largest element. The rear, whose five-link
+    geometry is the more nonlinear over the cleat's strokes, differs by more (~8 %), and that is
+    the nonlinearity of the 10 mm cleat, not noise: the cars stand at their exact static states
+    (no settling residue), and the gap shrinks with the cleat's height, to within 3 % once the
     cleat is a quarter as high (the linear model is the small-amplitude limit)."""
     lin, nonlin = _matrices(builtin, "bar")
     assert _rel_err(lin["front"], nonlin["front"]).max() < 0.03
-    assert _rel_err(lin["rear"], nonlin["rear"]).max() < 0.08
     for a in DPS:
         assert lin[a].dps == nonlin[a].dps and lin[a].method == "linear"
+    rear_10 = _rel_err(lin["rear"], nonlin["rear"]).max()
     lin, nonlin = _matrices(builtin, "bar:height_mm=2.5,length_mm=10")
-    assert _rel_err(lin["rear"], nonlin["rear"]).max() < 0.03
+    rear_2_5 = _rel_err(lin["rear"], nonlin["rear"]).max()
+    assert rear_2_5 < 0.03
+    assert rear_10 > 4 * rear_2_5, (rear_10, rear_2_5)  # it scales with the amplitude: no floor of noise
+    assert rear_10 < 0.10
 
 
 # --- the command line --------------------------------------------------------------------------

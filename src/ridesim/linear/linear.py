@@ -39,7 +39,8 @@ from dataclasses import dataclass, replace
 import mujoco
 import numpy as np
 
-from ridesim.ride import ride
+from ridesim.linear import blas
+from ridesim.ride import metrics, ride
 from ridesim.roads import roads
 from ridesim.errors import UserError
 from ridesim.model import builder
@@ -50,6 +51,7 @@ MODE_MAX_HZ = 100.0
 MODE_MIN_HZ = 0.1  # below: the free motions (no stiffness in x, y, yaw or wheel spin), not modes
 MAX_GROWTH = 0.05  # 1/s: a mode growing faster than this (e-fold in 20 s) is an instability, not FD noise
 MAX_START_ACC = 1.0  # m/s^2 (or rad/s^2) of any DOF at the operating point: beyond it, not a steady state
+LSIM_BLOCK = 16  # steps per block of the linear time response (see response)
 LIFT_DROP = 1.0  # a tyre-load drop of the whole static load: the tyre lifts, the linear model no longer holds
 CORNER_NAMES = tuple(c for c, _, _ in builder.CORNERS)
 _CORNER_RE = re.compile(r"_(fl|fr|rl|rr)$")
@@ -101,11 +103,12 @@ def _inputs(model: mujoco.MjModel, b: np.ndarray) -> tuple[int, ...]:
     return tuple(i for i in range(model.nu) if i != speed and np.any(b[:, i] != 0.0))
 
 
-def flat_controls(prep: ride.PreparedRun, vehicle: Vehicle) -> np.ndarray:
+def flat_controls(prep: ride.PreparedRun) -> np.ndarray:
     """The controls of this run on a flat road (ride.run_controls of a road of zero height)."""
-    from ridesim.ride.road_input import road_input
+    from ridesim.ride.road_input import RoadInput
 
-    ri = road_input(prep.spec.vehicle(vehicle), Flat(), prep.spec.speed_mps, np.zeros(2))
+    zero = {c: np.zeros(1) for c in CORNER_NAMES}
+    ri = RoadInput(Flat(), np.zeros(1), zero, zero, zero)
     return ride.run_controls(prep.model, ri, prep.spec.speed_mps)[0]
 
 
@@ -118,7 +121,7 @@ def linearise(vehicle: Vehicle, prep: ride.PreparedRun, eps: float = FD_EPS) -> 
                           "give --tyre envelope")
     data = mujoco.MjData(model)
     mujoco.mj_setState(model, data, prep.initial_state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
-    u0 = flat_controls(prep, vehicle)
+    u0 = flat_controls(prep)
     speed = model.actuator("speed").id
     lo, hi = model.actuator_ctrlrange[speed]
     if model.actuator_ctrllimited[speed] and not lo <= u0[speed] <= hi:
@@ -202,15 +205,54 @@ class Harmonic(roads.Road):
 
 
 # --- time domain -----------------------------------------------------------------------------
-def response(lm: LinearModel, control: np.ndarray) -> np.ndarray:
-    """Sensordata (nstep x nsensordata) of the linear model driven by a run's controls (nstep x nu)."""
-    du = control[:, list(lm.inputs)] - lm.u0[list(lm.inputs)]
-    drive = du @ lm.B.T + lm.residual
-    a = lm.A
-    x = np.zeros((len(du), a.shape[0]))
-    for k in range(len(du) - 1):
-        x[k + 1] = a @ x[k] + drive[k]
-    return lm.y0 + x @ lm.C.T + du @ lm.D.T
+def response(lm: LinearModel, control: np.ndarray, rows: np.ndarray | None = None) -> np.ndarray:
+    """Sensordata (nstep x nsensordata) of the linear model driven by a run's controls (nstep x nu);
+    with ``rows`` (sensordata indices) only those columns, in that order.
+
+    The recursion x[k+1] = A x[k] + B du[k] + r from x[0] = 0, evaluated ``LSIM_BLOCK`` steps at a
+    time (block-lifted): with x_n = x[nL], each step m < L of block n is
+
+        C x[nL+m] = C A^m x_n + sum_{j<m} C A^(m-1-j) (B du[nL+j] + r),
+        x_(n+1)   = A^L x_n + sum_{j<L} A^(L-1-j) (B du[nL+j] + r),
+
+    so the Python loop runs over the nstep / L blocks and the rest is matrix products
+    (the same numbers as the step-by-step recursion, to rounding)."""
+    inputs = list(lm.inputs)
+    du = control[:, inputs] - lm.u0[inputs]
+    n, ni = du.shape
+    rows = np.arange(lm.C.shape[0]) if rows is None else np.asarray(rows)
+    a, b, c, r = lm.A, lm.B, lm.C[rows], lm.residual
+    nx, ny, L = a.shape[0], c.shape[0], LSIM_BLOCK
+    nb = -(-n // L)
+    dub = np.zeros((nb * L, ni))
+    dub[:n] = du
+    dub = dub.reshape(nb, L, ni)
+    obs = np.empty((L, ny, nx))  # C A^m
+    obs[0] = c
+    for m in range(1, L):
+        obs[m] = obs[m - 1] @ a
+    markov = obs @ b  # C A^m B, (L, ny, ni)
+    free_r = np.concatenate([np.zeros((1, ny)), np.cumsum(obs[:-1] @ r, axis=0)])  # sum_{i<m} C A^i r
+    gam = np.empty((L, nx, ni))  # A^(L-1-j) B
+    ar = np.zeros(nx)  # sum_{i<L} A^i r
+    g, v = b, r
+    for j in range(L - 1, -1, -1):
+        gam[j], g = g, a @ g
+        ar, v = ar + v, a @ v
+    drive = dub.reshape(nb, L * ni) @ gam.transpose(0, 2, 1).reshape(L * ni, nx) + ar  # x_(n+1) - A^L x_n
+    al = np.linalg.matrix_power(a, L)
+    xb = np.zeros((nb, nx))
+    for k in range(nb - 1):
+        xb[k + 1] = al @ xb[k] + drive[k]
+    y = (xb @ obs.transpose(2, 0, 1).reshape(nx, L * ny)).reshape(nb, L, ny) + free_r
+    hot = np.flatnonzero(np.any(dub != 0.0, axis=(1, 2)))  # blocks with a road input (a cleat: a few)
+    if hot.size:
+        toeplitz = np.zeros((L, ni, L, ny))  # [j, :, m, :] = (C A^(m-1-j) B)^T for j < m
+        for j in range(L):
+            for m in range(j + 1, L):
+                toeplitz[j, :, m, :] = markov[m - 1 - j].T
+        y[hot] += (dub[hot].reshape(hot.size, L * ni) @ toeplitz.reshape(L * ni, L * ny)).reshape(hot.size, L, ny)
+    return lm.y0[rows] + y.reshape(nb * L, ny)[:n] + du @ lm.D[rows].T
 
 
 @dataclass(frozen=True)
@@ -367,6 +409,31 @@ def _name(model, data, share: dict, v: np.ndarray, n_flex: int) -> tuple[str, in
 
 
 # --- ride design matrix (Eq. 11) on the linear model ---------------------------------------------
+def matrix_outputs(lm: LinearModel) -> dict[str, float]:
+    """One run of the ride design matrix on the linear model: the mean RMSI per position and the
+    largest tyre-load drop, from only the sensors they need (the velocities at the positions, the
+    chassis attitude, the tyre loads), with ride.postprocess's own accelerations and metrics."""
+    prep, model = lm.prep, lm.model
+    names = [f"vel_{p}" for p in ride.POSITIONS] + ["chassis_quat"] + [f"tyre_load_{c}" for c in CORNER_NAMES]
+    rows = np.concatenate([np.arange(lm.sensor_rows(n).start, lm.sensor_rows(n).stop) for n in names])
+    sd = np.zeros((prep.nstep, model.nsensordata))
+    sd[:, rows] = response(lm, prep.control[0], rows)
+    if not np.all(np.isfinite(sd)):
+        raise LinearError("the linear response is not finite (an unstable linearisation)")
+    dt = prep.spec.timestep_s
+    t = (np.arange(prep.nstep) + 1) * dt
+    rot = ride._rotations(ride._sensor(model, sd, "chassis_quat"))
+    out = {}
+    for p in ride.POSITIONS:
+        v0 = lm.y0[lm.sensor_rows(f"vel_{p}")]
+        acc = ride._acceleration(model, sd, f"vel_{p}", v0, dt, rot)
+        out[f"rmsi_mean.{p}"] = metrics.rmsi_mean(t, acc[:, 2], window=(prep.spec.settle_s, float(t[-1])))
+    drop = {c: float((lm.static_load_n[c] - np.min(ride._sensor(model, sd, f"tyre_load_{c}")[:, 0]))
+                     / lm.static_load_n[c]) for c in CORNER_NAMES}
+    out["max_tyre_load_drop"] = Validity(drop).largest
+    return out
+
+
 def run_task(task) -> dict:
     """sweep.run_task's row for one task, from the linear model (mean RMSI per position, tyre-load drop)."""
     import time
@@ -376,10 +443,7 @@ def run_task(task) -> dict:
     t0 = time.perf_counter()
     try:
         v, ref = sweep._vehicles(task)
-        result, validity = simulate(v, ride.RunSpec(**task.run), reference=ref)
-        outputs = {f"rmsi_mean.{p}": x for p, x in result.rmsi_means().items()}  # what Eq. 11 needs
-        outputs["max_tyre_load_drop"] = validity.largest
-        return sweep._ok(task, outputs, t0)
+        return sweep._ok(task, matrix_outputs(prepare(v, ride.RunSpec(**task.run), ref)), t0)
     except Exception as err:
         return sweep._failed(task, err, t0)
 
@@ -399,18 +463,20 @@ def ride_matrices(vehicle: Vehicle, axles=("front", "rear"), step_mm: float | No
     workers = max(1, min(workers or os.cpu_count() or 1, len(tasks)))
     bar = sweep.Progress(len(tasks), f"linear ride matrix {'+'.join(axles)}", progress)
     results = []
-    ride.equilibrium(vehicle)  # the reference settles once, before any fork
-    if workers == 1:
-        for t in tasks:
-            results.append(run_task(t))
-            bar.update(results[-1]["status"] == "ok")
-    else:
-        import concurrent.futures as cf
+    with blas.single_thread():
+        ride.equilibrium(ride.RunSpec(**rmx.run_dict(spec)).vehicle(vehicle))  # the reference's, before any fork
+        if workers == 1:
+            for t in tasks:
+                results.append(run_task(t))
+                bar.update(results[-1]["status"] == "ok")
+        else:
+            import concurrent.futures as cf
 
-        with cf.ProcessPoolExecutor(max_workers=workers, mp_context=sweep._mp_context()) as pool:
-            for res in pool.map(run_task, tasks, chunksize=max(1, len(tasks) // (4 * workers))):
-                results.append(res)
-                bar.update(res["status"] == "ok")
+            with cf.ProcessPoolExecutor(max_workers=workers, mp_context=sweep._mp_context(),
+                                        initializer=blas.one_thread) as pool:
+                for res in pool.map(run_task, tasks, chunksize=max(1, len(tasks) // (4 * workers))):
+                    results.append(res)
+                    bar.update(res["status"] == "ok")
     bar.close()
     out = {}
     for a, p in plans.items():
