@@ -113,7 +113,7 @@ def test_transmissibility_is_the_steady_state_of_a_linear_run_on_a_sine_road(bui
     road = linear.Harmonic(1e-3, v / f_hz)
     spec = ride.RunSpec(road=road, speed_kph=60.0, duration_s=6.0, settle_s=0.0, tyre=TYRE)
     prep = ride.prepare(builtin, spec)
-    lm = linear.linearise(builtin, prep)
+    lm = linear.linearise(prep)
     res = ride.postprocess(prep, linear.response(lm, prep.control[0]), builtin)
     tr = linear_response.transmissibility(lm, builtin, np.array([f_hz]))
     late = res.t > 3.0
@@ -147,7 +147,7 @@ def test_iso8608_a_w_in_the_frequency_domain_matches_the_time_domain_run(builtin
     road = "iso8608:class=B,seed=1,length_m=300"
     spec = ride.RunSpec(road=road, speed_kph=60.0, duration_s=300 / (60 / 3.6) + 0.25, tyre=TYRE)
     prep = ride.prepare(builtin, spec)
-    lm = linear.linearise(builtin, prep)
+    lm = linear.linearise(prep)
     fd = linear_response.iso8608_response(lm, builtin, roads.road_from_spec(road))
     td = ride.postprocess(prep, ride.execute(prep), builtin)
     from ridesim.ride import metrics

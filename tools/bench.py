@@ -16,8 +16,9 @@
    equilibrium once per process, as a fresh sweep would). Also: the cost of one run by
    stage, and the start-up of a process worker and of the Dask cluster.
 5. The same matrices on the linear model (design-matrix --method linear) beside the
-   nonlinear ones on processes: wall times, their ratio, each element's difference relative
-   to its row's largest |element| and the A/B/C marks.
+   nonlinear ones on processes, both on the envelope tyre: median wall times, their ratio
+   (target: the linear one <= 3 s on 2 cores), one perturbed linear car's CPU by stage, each
+   element's difference relative to its row's largest |element| and the A/B/C marks.
 
 The machine's load average is recorded beside each measurement (other work on a 2-core
 machine shows up in the wall times). Run: python tools/bench.py [--out bench.json]
@@ -56,6 +57,7 @@ from ridesim.vehicle import vehicle
 
 TARGET_WALL_S = 30.0
 TARGET_EFFICIENCY = 0.90
+LINEAR_TARGET_WALL_S = 3.0  # issue 14: the linear ride matrix of both axles on 2 cores
 
 
 def _load() -> float:
@@ -117,9 +119,13 @@ def source_hash() -> str:
 
 def clear_caches() -> None:
     """Forget every per-process cache, so each measurement starts as a fresh sweep does."""
+    from ridesim.model import meshes
+
     ride._EQUILIBRIA.clear()
     sweep._PARSED.clear()
     road_input._PROFILES.clear()
+    meshes.tyre.cache_clear()
+    meshes._shell.cache_clear()
 
 
 # --- 1. kinematics ------------------------------------------------------------------------------
@@ -344,32 +350,81 @@ def bench_ride_matrix(v, executors, workers: int, duration_s: float, log, wait_s
     return out
 
 
-def bench_linear_matrix(v, workers: int, duration_s: float, log, wait_s: float = 0.0) -> dict:
+def linear_breakdown(v, spec: dict) -> dict:
+    """5. Where one perturbed car of the linear ride matrix spends its CPU (the steps of
+    linear.run_task in order, its reference's equilibrium already known), median of 10 cars."""
+    from ridesim.linear import blas, linear
+    from ridesim.model import builder, statics
+
+    clear_caches()
+    run = ride.RunSpec(**spec)
+    tasks = ride_matrix.ride_design_tasks(v, "rear", 1.0, run).tasks[1:11]
+    stages: dict[str, list[float]] = {}
+
+    def lap(name, t0):
+        stages.setdefault(name, []).append(time.perf_counter() - t0)
+        return time.perf_counter()
+
+    with blas.single_thread():
+        ride.equilibrium(run.vehicle(v))
+        for task in tasks:
+            t0 = time.perf_counter()
+            vp, ref = sweep._vehicles(task)
+            vp, ref = run.vehicle(vp), run.vehicle(ref)
+            t0 = lap("parse_s", t0)
+            ri = road_input.road_input(vp, run.road, run.speed_mps, np.arange(int(round(run.duration_s / run.timestep_s)))
+                                       * run.timestep_s)
+            t0 = lap("road_input_s", t0)
+            warm = ride.equilibrium(ref)
+            b_spec, _ = builder.build(vp, warm.preloads, road=ri.road, speed_mps=run.speed_mps, textures=False)
+            t0 = lap("build_s", t0)
+            model = b_spec.compile()
+            t0 = lap("compile_s", t0)
+            statics.solve(vp, model, warm.preloads, warm)
+            t0 = lap("equilibrium_newton_s", t0)
+            prep = ride.prepare(vp, run, ref)  # the same three steps again (to time the rest), then the start
+            t0 = time.perf_counter()
+            lm = linear.linearise(prep)
+            t0 = lap("linearise_s", t0)
+            linear.matrix_outputs(lm)
+            lap("lsim_and_rmsi_s", t0)
+    return {k: float(np.median(x)) for k, x in stages.items()}
+
+
+def bench_linear_matrix(v, workers: int, duration_s: float, log, wait_s: float = 0.0, repeats: int = 3) -> dict:
     """5. The ride design matrix of both axles, linear (linear.ride_matrices: the same perturbed cars
-    linearised and lsim'd) beside the nonlinear one on processes, in one run: wall times, the
-    largest difference of each matrix's elements relative to its row's largest |element| and the
-    A/B/C marks against the SDF matrix."""
+    linearised and lsim'd) beside the nonlinear one on processes, in one run, the envelope tyre on
+    both (the linear model takes no rigid ring): median wall times of ``repeats`` each, their
+    ratio, the largest difference of each matrix's elements relative to its row's largest
+    |element| and the A/B/C marks against the SDF matrix."""
     from ridesim.design import design
     from ridesim.linear import linear
     from ridesim.studies import design_ride
 
-    spec = ride.RunSpec(duration_s=duration_s).as_dict()
-    out = {"workers": workers, "run": spec, "walls": {}, "load": {}}
+    spec = ride.RunSpec(duration_s=duration_s, tyre="envelope").as_dict()
+    out = {"workers": workers, "run": spec, "repeats": repeats, "walls": {}, "all_walls": {}, "load": {}}
     mats = {}
     for name in ("nonlinear", "linear", "linear-serial"):
-        clear_caches()
-        if wait_s > 0:
-            wait_quiet(wait_s)
-        out["load"][name] = _load()
-        log(f"ride matrix of both axles, {name} ...")
-        t0 = time.perf_counter()
-        if name == "nonlinear":
-            mats[name] = design_ride.ride_matrices(v, spec=spec, executor="processes", workers=workers, progress=False)
-        else:
-            mats[name] = linear.ride_matrices(v, spec=spec, workers=1 if name == "linear-serial" else workers,
-                                              progress=False)
-        out["walls"][name] = time.perf_counter() - t0
+        out["all_walls"][name], out["load"][name] = [], []
+        for _ in range(repeats):
+            clear_caches()
+            if wait_s > 0:
+                wait_quiet(wait_s)
+            out["load"][name].append(_load())
+            log(f"ride matrix of both axles, {name} ...")
+            t0 = time.perf_counter()
+            if name == "nonlinear":
+                mats[name] = design_ride.ride_matrices(v, spec=spec, executor="processes", workers=workers,
+                                                       progress=False)
+            else:
+                mats[name] = linear.ride_matrices(v, spec=spec, workers=1 if name == "linear-serial" else workers,
+                                                  progress=False)
+            out["all_walls"][name].append(time.perf_counter() - t0)
+        out["walls"][name] = float(np.median(out["all_walls"][name]))
     out["ratio_nonlinear_over_linear"] = out["walls"]["nonlinear"] / out["walls"]["linear"]
+    out["target_wall_s"] = LINEAR_TARGET_WALL_S
+    out["target_met"] = bool(out["walls"]["linear"] <= LINEAR_TARGET_WALL_S)
+    out["linear_car_breakdown"] = linear_breakdown(v, spec)
     out["axles"] = {}
     for a in ("front", "rear"):
         nl, lin = mats["nonlinear"][a], mats["linear"][a]
@@ -382,6 +437,7 @@ def bench_linear_matrix(v, workers: int, duration_s: float, log, wait_s: float =
                            "marks_nonlinear": list(m_nl), "marks_linear": list(m_lin),
                            "identical_linear_serial_vs_processes": bool(
                                np.array_equal(lin.matrix, mats["linear-serial"][a].matrix)),
+                           "equilibrium_offset_nonlinear": nl.meta.get("equilibrium_offset"),
                            "matrix_linear": lin.matrix.tolist(), "matrix_nonlinear": nl.matrix.tolist()}
     return out
 
@@ -432,9 +488,13 @@ def table(res: dict) -> str:
     lm = res.get("linear_matrix")
     if lm:
         w = lm["walls"]
-        L.append(f"5. Ride design matrix of both axles, linear vs nonlinear ({lm['workers']} workers): nonlinear "
-                 f"(processes) {w['nonlinear']:.1f} s, linear {w['linear']:.1f} s (serial {w['linear-serial']:.1f} s): "
-                 f"{lm['ratio_nonlinear_over_linear']:.1f}x")
+        L.append(f"5. Ride design matrix of both axles, linear vs nonlinear ({lm['workers']} workers, envelope tyre, "
+                 f"median of {lm.get('repeats', 1)}): nonlinear (processes) {w['nonlinear']:.2f} s, linear "
+                 f"{w['linear']:.2f} s (serial {w['linear-serial']:.2f} s): {lm['ratio_nonlinear_over_linear']:.1f}x; "
+                 f"target linear <= {lm['target_wall_s']:g} s: {'met' if lm['target_met'] else 'MISSED'}")
+        if "linear_car_breakdown" in lm:
+            L.append("   one perturbed car, linear (ms): " + ", ".join(
+                f"{k.removesuffix('_s')} {1e3 * x:.1f}" for k, x in lm["linear_car_breakdown"].items()))
         for a, r in lm["axles"].items():
             L.append(f"   {a:6} largest |linear - nonlinear| / row max {100 * r['max_rel_to_row_max']:.1f} % "
                      f"({r['worst'][0]}, {r['worst'][1]}); A/B/C marks {'equal' if r['marks_equal'] else 'DIFFER'}")
@@ -464,6 +524,8 @@ def main(argv: list[str] | None = None) -> int:
                     help="before each ride matrix measurement wait up to S s for the rest of the machine to be "
                     "idle (< 10 %% of its cores); 0: do not wait")
     ap.add_argument("--skip", default="", help="comma list of sections to skip: kinematics,sdf,bar,ride,linear")
+    ap.add_argument("--linear-repeats", type=int, default=3, metavar="N",
+                    help="repeats of each section 5 measurement (medians are reported)")
     args = ap.parse_args(argv)
     executors = [e for e in args.executors.split(",") if e]
     skip = set(filter(None, args.skip.split(",")))
@@ -491,7 +553,8 @@ def main(argv: list[str] | None = None) -> int:
         ok = res["ride_matrix"].get("target", {}).get("met", True)
         ok &= all(e["identical_to_first"] and e["failed"] == 0 for e in res["ride_matrix"]["executors"].values())
     if "linear" not in skip:
-        res["linear_matrix"] = bench_linear_matrix(v, args.workers, args.ride_duration, log, args.wait_quiet)
+        res["linear_matrix"] = bench_linear_matrix(v, args.workers, args.ride_duration, log, args.wait_quiet,
+                                                   args.linear_repeats)
     res["load_end"] = _load()
     print(table(res))
     path = Path(args.out)

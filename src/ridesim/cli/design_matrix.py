@@ -119,7 +119,8 @@ def _cmd_ride_matrix(args) -> int:
         print(f"linear model: largest tyre-load drop {100 * dm.meta['max_tyre_load_drop']:.0f} % of static")
         return 0
     off = dm.meta.get("equilibrium_offset", {})
-    print("equilibrium noise floor (warm - cold runs, m/s^2): " + ", ".join(f"{p} {x:.1e}" for p, x in off.items()))
+    print("equilibrium noise floor (max |(f(+h) + f(-h))/2 - f(0)|: the curvature over +-h, m/s^2): "
+          + ", ".join(f"{p} {x:.1e}" for p, x in off.items()))
     return 0
 
 

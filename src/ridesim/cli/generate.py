@@ -25,7 +25,7 @@ def cmd_generate(args) -> int:
           f"{'wheel centre height mm':>23}")
     for c in info["corner_loads_n"]:
         print(f"  {c:6} {info['corner_loads_n'][c]:12.0f} {info['spring_preloads_n'][c]:17.0f} "
-              f"{info['static_strokes_mm'][c]:17.2f} {info['wheel_centre_height_mm'][c]:23.1f}")
+              f"{round(info['static_strokes_mm'][c], 2) + 0.0:17.2f} {info['wheel_centre_height_mm'][c]:23.1f}")  # no -0.00
     return 0
 
 

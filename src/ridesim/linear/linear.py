@@ -11,9 +11,10 @@ dx the state deviation in MuJoCo's tangent space (2 nv), du the deviation of eve
 but the speed servo's (the tyres' road inputs, whatever the tyre model makes of the road:
 ride.run_controls maps the road to them), y all sensors (the run's velocity sensors, tyre
 loads, wheel strokes, ...). r is what one step from the operating point does beyond the
-steady motion at speed: the settled state meets the statics to a tolerance, and its small
-residue rings the body in the nonlinear run too (with r the linear run reproduces the
-nonlinear run's start to 5e-9 m/s^2). y[k] is what ``mujoco.rollout`` records for step k, so
+steady motion at speed: the car stands at its exact static state (statics.py), but at speed the
+chassis servo, which holds the speed along the body's own (statically pitched) x axis, pushes
+by a few newtons (5e-3 m/s^2 on the built-in car), in the nonlinear run as here. y[k] is what
+``mujoco.rollout`` records for step k, so
 a linear run is post-processed exactly as a nonlinear one (ride.postprocess): accelerations
 are the velocity sensors' differences over a step, rotated into chassis axes.
 
@@ -112,7 +113,7 @@ def flat_controls(prep: ride.PreparedRun) -> np.ndarray:
     return ride.run_controls(prep.model, ri, prep.spec.speed_mps)[0]
 
 
-def linearise(vehicle: Vehicle, prep: ride.PreparedRun, eps: float = FD_EPS) -> LinearModel:
+def linearise(prep: ride.PreparedRun, eps: float = FD_EPS) -> LinearModel:
     """Linearise a prepared run at its start, with the tyres' inputs at their flat-road values."""
     model = prep.model
     if model.nmocap:
@@ -152,10 +153,8 @@ def linearise(vehicle: Vehicle, prep: ride.PreparedRun, eps: float = FD_EPS) -> 
 
 
 def _residual(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
-    """One step's state change at the operating point less the steady motion at speed (tangent space).
-
-    The settled state meets the statics to a tolerance, not exactly: what is left drives the
-    run from its start as it drives the nonlinear one (the settling noise of design_ride)."""
+    """One step's state change at the operating point less the steady motion at speed (tangent space):
+    what drives the run from its start as it drives the nonlinear one (see the module notes)."""
     d = mujoco.MjData(model)
     mujoco.mj_setState(model, d, _state(model, data), mujoco.mjtState.mjSTATE_FULLPHYSICS)
     d.ctrl[:] = data.ctrl
@@ -174,7 +173,7 @@ def _state(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
 
 def prepare(vehicle: Vehicle, spec: ride.RunSpec, reference: Vehicle | None = None) -> LinearModel:
     """ride.prepare (settle, road input) and linearise its start."""
-    return linearise(vehicle, ride.prepare(vehicle, spec, reference))
+    return linearise(ride.prepare(vehicle, spec, reference))
 
 
 class Flat(roads.Road):
@@ -302,7 +301,7 @@ def simulate(vehicle: Vehicle, spec: ride.RunSpec = ride.RunSpec(),
              reference: Vehicle | None = None) -> tuple[ride.RunResult, Validity]:
     """The run of ride.simulate on the linear model (discrete lsim of the same system)."""
     prep = ride.prepare(vehicle, spec, reference)
-    lm = linearise(vehicle, prep)
+    lm = linearise(prep)
     sd = response(lm, prep.control[0])
     result = ride.postprocess(prep, sd, vehicle)
     return result, time_validity(lm, result)
@@ -450,8 +449,8 @@ def run_task(task) -> dict:
 
 def ride_matrices(vehicle: Vehicle, axles=("front", "rear"), step_mm: float | None = None, spec=None,
                   dps: dict | None = None, workers: int | None = None, progress: bool = True) -> dict:
-    """design_ride.ride_matrices on the linear model: the same perturbed cars (each settled,
-    warm-started from the design's equilibrium) linearised and lsim'd instead of time-stepped."""
+    """design_ride.ride_matrices on the linear model: the same perturbed cars (each at its exact
+    static state, Newton started from the design's) linearised and lsim'd instead of time-stepped."""
     import os
 
     from ridesim.studies import ride_matrix as rmx

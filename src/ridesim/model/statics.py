@@ -96,7 +96,8 @@ def first_estimate(vehicle: Vehicle) -> builder.Preloads:
                     f"travel {lo:g}..{hi:g} mm; expected a preload that carries the load within the travel")
             f = given
         else:  # ridesim sets the preload: a coil cannot be compressed by more than its own length
-            installed = float(np.linalg.norm(np.subtract(*(axle.hardpoints[p] for p in axle.template.spring_points))))
+            points = axle.template.spring_points
+            installed = float(np.linalg.norm(np.subtract(*(axle.hardpoints[p] for p in points))))
             squeeze = f / axle.spring.rate_n_per_mm
             if squeeze >= installed:
                 raise StaticsError(

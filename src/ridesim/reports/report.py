@@ -338,11 +338,12 @@ def _ride_section(page: Page, st, outdir: Path, axle: str, table_no: int) -> Non
         f"{fr}: {', '.join(d.split(' ')[0] for d, _ in v) or '-'}" for fr, v in dom.items()) + ".")
     off = dm.meta.get("equilibrium_offset", {})
     if off:
-        page.p("Equilibrium noise floor: a car settled from cold stops within the stroke tolerance of the static "
-               "equilibrium (0.3 mm), a run warm-started from a nearby car settles tighter; the offset between the "
-               "two, max_j |(f(+h) + f(-h))/2 - f(0)|, is " + ", ".join(f"{p} {v:.1e}" for p, v in off.items())
-               + " m/s^2. It cancels in the central differences; differences between separately settled designs "
-               "smaller than it are not significant.", "note")
+        page.p("Equilibrium noise floor: every car starts from its exact static state (Newton's method on MuJoCo's "
+               "accelerations at rest), warm-started from a nearby car or not, so no settling residue is left; "
+               "what max_j |(f(+h) + f(-h))/2 - f(0)| measures is then the curvature of each FR over +-h, "
+               + ", ".join(f"{p} {v:.1e}" for p, v in off.items())
+               + " m/s^2. It cancels in the central differences; differences between designs smaller than it are "
+               "taken as not significant.", "note")
 
 
 def _combined_section(page: Page, st, outdir: Path, axle: str, table_no: int) -> None:

@@ -32,14 +32,14 @@ sum_i I_i(axiom 1) + 1e-6`` (default sdf_tol 0.05: the SDFs at most 5 % worse th
 trial that breaks it is shortened (halved) before it is run. The per-FR indices are
 reported beside it.
 
-Equilibrium noise, a property of the generated model that this study makes visible (and
-reports): a car is settled at zero stroke to a tolerance (``STROKE_TOL_MM`` of
-:mod:`ridesim.model.statics`); a run warm-started from a nearby car settles tighter. The mean
-RMSI of a cold run and of a warm one differ by a small offset, estimated from the matrix runs
-as max_j |(f(+h) + f(-h))/2 - f(0)|. Differences between designs smaller than it are not
-significant. Axiom 2's line search compares warm runs only (all from the axiom-1 car), so its
-comparisons are consistent; the per-design numbers of Fig. 9 are plain cold runs, as
-``ridesim simulate --vehicle FILE`` gives them.
+Equilibrium noise: every car starts from its exact static state (:mod:`ridesim.model.statics`,
+Newton's method to |qacc| < 1e-6 m/s^2), warm-started from a nearby car or not, so a cold and a
+warm run of one car agree. The offset max_j |(f(+h) + f(-h))/2 - f(0)|, still reported as the
+noise floor (it was the settling residue's size when cars were settled to a stroke tolerance),
+is now the curvature of each FR over +-h; differences between designs smaller than it are taken
+as not significant. Axiom 2's line search compares runs all warm-started from the axiom-1 car;
+the per-design numbers of Fig. 9 are plain cold runs, as ``ridesim simulate --vehicle FILE``
+gives them.
 
 The generated body's suspension-mount lumps sit at a fixed offset from each wheel centre (not
 a DP), so they do not move with the DPs.
