@@ -44,7 +44,7 @@
           <geom size="0.012 0.125" pos="-0.0075338 -0.0107626 -0.124308" quat="0.998614 -0.04311 0.030177 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.8 0.8 0.85 1"/>
           <body name="carrier_fl" pos="-0.032 -0.19 -0.531">
             <inertial pos="0 0 0" mass="14.4" diaginertia="0.12 0.12 0.06"/>
-            <joint name="strut_fl" type="slide" stiffness="28000" springref="-0.135468" damping="2800" pos="0.004 0.15 0.069" axis="0.0602704 0.0861006 0.994462"/>
+            <joint name="strut_fl" type="slide" stiffness="28000" springref="-0.135673" damping="2800" pos="0.004 0.15 0.069" axis="0.0602704 0.0861006 0.994462"/>
             <geom size="0.025 0.15" pos="0.0130406 0.162915 0.218169" quat="0.0526225 0.818097 -0.572668 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.3 0.3 0.35 1"/>
             <site name="lower_ball_joint_fl" size="0.008" pos="-0.008 0.034 -0.121"/>
             <site name="tie_rod_outer_fl" size="0.008" pos="0.131 0.069 0.009"/>
@@ -151,7 +151,7 @@
           <geom size="0.012 0.125" pos="-0.0075338 0.0107626 -0.124308" quat="0.998614 0.04311 0.030177 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.8 0.8 0.85 1"/>
           <body name="carrier_fr" pos="-0.032 0.19 -0.531">
             <inertial pos="0 0 0" mass="14.4" diaginertia="0.12 0.12 0.06"/>
-            <joint name="strut_fr" type="slide" stiffness="28000" springref="-0.135501" damping="2800" pos="0.004 -0.15 0.069" axis="0.0602704 -0.0861006 0.994462"/>
+            <joint name="strut_fr" type="slide" stiffness="28000" springref="-0.135742" damping="2800" pos="0.004 -0.15 0.069" axis="0.0602704 -0.0861006 0.994462"/>
             <geom size="0.025 0.15" pos="0.0130406 -0.162915 0.218169" quat="0.0526225 -0.818097 -0.572668 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.3 0.3 0.35 1"/>
             <site name="lower_ball_joint_fr" size="0.008" pos="-0.008 -0.034 -0.121"/>
             <site name="tie_rod_outer_fr" size="0.008" pos="0.131 -0.069 0.009"/>
@@ -558,7 +558,7 @@
       <joint joint="flex_floor" coef="-3.02705e-14"/>
       <joint joint="flex_steering" coef="3.33233e-14"/>
     </fixed>
-    <spatial name="tie_rod_fl" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.412908">
+    <spatial name="tie_rod_fl" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.412993">
       <site site="tie_rod_inner_fl"/>
       <site site="tie_rod_outer_fl"/>
     </spatial>
@@ -570,7 +570,7 @@
       <joint joint="patch_spin_fl" coef="1"/>
       <joint joint="belt_spin_fl" coef="-1"/>
     </fixed>
-    <spatial name="tie_rod_fr" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.412922">
+    <spatial name="tie_rod_fr" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.413021">
       <site site="tie_rod_inner_fr"/>
       <site site="tie_rod_outer_fr"/>
     </spatial>
@@ -602,7 +602,7 @@
       <site site="upper_trailing_inner_rl"/>
       <site site="upper_trailing_outer_rl"/>
     </spatial>
-    <spatial name="spring_rl" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516594">
+    <spatial name="spring_rl" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516612">
       <site site="spring_lower_rl"/>
       <site site="spring_upper_rl"/>
     </spatial>
@@ -634,7 +634,7 @@
       <site site="upper_trailing_inner_rr"/>
       <site site="upper_trailing_outer_rr"/>
     </spatial>
-    <spatial name="spring_rr" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516618">
+    <spatial name="spring_rr" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516596">
       <site site="spring_lower_rr"/>
       <site site="spring_upper_rr"/>
     </spatial>
@@ -759,6 +759,6 @@
   </sensor>
 
   <keyframe>
-    <key name="settled" qpos="0.000872522 -6.87758e-07 0.0502125 0.999991 -6.35676e-07 -0.00420068 1.53228e-08 0.000355087 1 1.01762e-05 -8.89283e-06 -1.00171e-06 -0.000127398 -0.00297242 1.71051e-05 0.00203166 -0.00297242 -0.00297243 0.000363049 0.000363184 -7.49874e-05 7.66564e-06 -0.000338941 1 4.43971e-06 6.1699e-05 5.01584e-05 -0.00284615 1.33248e-05 0.00160966 -0.00284615 -0.00284615 0.000746683 0.00085147 0.000418802 1 -1.46609e-05 -1.28039e-05 1.47542e-06 -0.000183313 0.0029818 1.71173e-05 0.00203123 0.0029818 0.0029818 -0.000522411 0.000346354 -7.17779e-05 -7.32898e-06 -0.000324409 1 -4.24994e-06 5.90619e-05 -4.80141e-05 0.00286194 1.33372e-05 0.00161014 0.00286194 0.00286194 0.000727213 0.000817731 0.000319265 -0.000255433 -0.000143437 -0.000133366 -0.000112961 -0.000130621 -0.000149812"/>
+    <key name="settled" qpos="0 -1.70025e-12 0.0505695 0.999991 -4.9091e-09 -0.00416288 -1.55689e-10 0.000354774 1 2.76364e-05 -2.4078e-05 -2.82315e-06 -0.000344639 0 1.70118e-05 0.00203147 0 0 0.000982232 0.000363428 -8.03953e-05 8.23458e-06 -0.000363428 1 4.75854e-06 6.61414e-05 5.3771e-05 0 1.31913e-05 0.00160994 0 0 0.000746491 0.000851763 0.000419119 1 -3.26774e-05 -2.84414e-05 3.33768e-06 -0.000407135 0 1.70295e-05 0.00203147 0 0 -0.00116038 0.000346118 -7.65725e-05 -7.83217e-06 -0.000346118 1 -4.53325e-06 6.30008e-05 -5.12173e-05 0 1.32014e-05 0.00160993 0 0 0.000727404 0.000817442 0.000319265 -0.000255484 -0.000143386 -0.000133428 -0.000112899 -0.000130767 -0.000149948"/>
   </keyframe>
 </mujoco>
