@@ -358,6 +358,7 @@ def linear_breakdown(v, spec: dict) -> dict:
 
     clear_caches()
     run = ride.RunSpec(**spec)
+    run = run.resolved(run.vehicle(v))
     tasks = ride_matrix.ride_design_tasks(v, "rear", 1.0, run).tasks[1:11]
     stages: dict[str, list[float]] = {}
 
@@ -402,7 +403,8 @@ def bench_linear_matrix(v, workers: int, duration_s: float, log, wait_s: float =
     from ridesim.studies import design_ride
 
     spec = ride.RunSpec(duration_s=duration_s, tyre="envelope").as_dict()
-    out = {"workers": workers, "run": spec, "repeats": repeats, "walls": {}, "all_walls": {}, "load": {}}
+    out = {"workers": workers, "run": spec, "repeats": repeats, "walls": {}, "all_walls": {}, "load": {},
+           "linear_car_breakdown": linear_breakdown(v, spec)}
     mats = {}
     for name in ("nonlinear", "linear", "linear-serial"):
         out["all_walls"][name], out["load"][name] = [], []
@@ -424,7 +426,6 @@ def bench_linear_matrix(v, workers: int, duration_s: float, log, wait_s: float =
     out["ratio_nonlinear_over_linear"] = out["walls"]["nonlinear"] / out["walls"]["linear"]
     out["target_wall_s"] = LINEAR_TARGET_WALL_S
     out["target_met"] = bool(out["walls"]["linear"] <= LINEAR_TARGET_WALL_S)
-    out["linear_car_breakdown"] = linear_breakdown(v, spec)
     out["axles"] = {}
     for a in ("front", "rear"):
         nl, lin = mats["nonlinear"][a], mats["linear"][a]
