@@ -117,9 +117,11 @@ def linearise(prep: ride.PreparedRun, eps: float = FD_EPS) -> LinearModel:
     """Linearise a prepared run at its start, with the tyres' inputs at their flat-road values."""
     model = prep.model
     if model.nmocap:
-        raise LinearError("the linear model takes the envelope or point tyre: the rigid ring's effective-slope "
-                          "input moves its normal force's anchor (a mocap input), which is not linearised yet; "
-                          "give --tyre envelope")
+        raise LinearError("the linear model takes the envelope or point tyre, not the rigid ring: its longitudinal "
+                          "force -F_n sin(beta) is a product of the load and the effective slope, and linearised "
+                          "(finite differences over its anchors' tilt) the paper's 10 mm cleat gives a 21 % lower "
+                          "RMSI than the nonlinear run (2 % at 1 mm); give --tyre envelope, and compare with the "
+                          "nonlinear run on --tyre envelope")
     data = mujoco.MjData(model)
     mujoco.mj_setState(model, data, prep.initial_state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
     u0 = flat_controls(prep)
