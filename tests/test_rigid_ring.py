@@ -246,6 +246,41 @@ def test_normal_force_acts_along_the_effective_plane(builtin):
     assert np.allclose(ring.normal_height(h, s, r0), h * nz - r0 * (1 - nz))
 
 
+def test_normal_damper_sees_the_effective_penetration_rate(builtin):
+    """The normal force is c_vr delta + k_z d(delta)/dt with delta the ring's penetration of the
+    effective plane (normal_height + r0 - the ring centre's distance from the anchor along the
+    normal), its rate by finite differences over the bar at 40 km/h. MuJoCo's damper alone sees
+    the ring centre's velocity along the normal, i.e. a plane fixed in space (road rate V s):
+    over the bar the tandem cams' slope is not the effective height's gradient, and without the
+    control's rate term that error is ~220 N (rms 24 N over this run; with it 4 N, the finite
+    differences' own error at the 0.8 ms step)."""
+    from ridesim.ride import road_input
+
+    prep = ride.prepare(builtin, ride.RunSpec(duration_s=0.7))
+    m = prep.model
+    d = mujoco.MjData(m)
+    mujoco.mj_setState(m, d, prep.initial_state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    a, centre, anchor = m.actuator("tyre_fr").id, m.site("contact_fr").id, m.site("road_anchor_fr").id
+    length, force = np.empty(prep.nstep), np.empty(prep.nstep)
+    for i in range(prep.nstep):
+        ride.apply_control(prep, d, i)
+        mujoco.mj_forward(m, d)
+        n = d.site_xmat[anchor].reshape(3, 3)[:, 2]
+        length[i], force[i] = n @ (d.site_xpos[centre] - d.site_xpos[anchor]), d.actuator_force[a]
+        mujoco.mj_step(m, d)
+    t = np.arange(prep.nstep) * m.opt.timestep
+    ri = road_input.road_input(builtin, "bar", prep.spec.speed_mps, t)
+    c_vr, k_z, r0 = m.actuator_gainprm[a, 0], -m.actuator_biasprm[a, 2], ring.free_radius(m, "fr")
+    delta = ring.normal_height(ri.height["fr"], ri.slope["fr"], r0) + r0 - length
+    err = force - np.maximum(c_vr * delta + k_z * np.gradient(delta, t), 0.0)
+    assert np.ptp(force) > 1000.0 and np.abs(ri.slope["fr"]).max() > 0.05  # the bar was crossed
+    assert np.sqrt(np.mean(err**2)) < 8.0 and np.abs(err).max() < 120.0, (np.sqrt(np.mean(err**2)), np.abs(err).max())
+    # on a plane (height rising as V s t) the rate term vanishes: MuJoCo's velocity is then exact
+    s, v = np.full(5, 0.1), 10.0
+    h = v * s * np.arange(5) * 1e-3
+    assert np.allclose(ring.normal_control(h, v * s, s, v, r0, 1e-3), ring.normal_height(h, s, r0), atol=1e-15)
+
+
 def test_ride_matrix_in_both_directions(cli):
     """--direction both: 10 FR rows (5 positions in z, then in x), the x rows non-zero."""
     r = cli("design-matrix", "--kind", "ride", "--axle", "front", "--dps", "21", "--duration", "0.8",

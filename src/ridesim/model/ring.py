@@ -24,7 +24,8 @@ Per wheel ``c`` (the rim is ``wheel_<c>``, spinning on its carrier):
   is the effective plane's normal (rollout's mocap inputs: position and quaternion). The
   actuator's length is the ring centre's distance along that normal, its force's line passes
   through the ring's centre, as a round belt's does (no moment on the wheel or carrier), and
-  ``ctrl`` adds the effective height along the normal (``normal_height``).
+  ``ctrl`` adds the effective height along the normal (``normal_height``) and the part of its
+  rate the actuator's velocity does not see (``normal_control``).
   F_n = c_vr (ctrl + r0 - length) - k length_dot, >= 0. (No large offsets in the model: the
   MJCF's 6-digit numbers keep the static load to a newton.)
 """
@@ -175,6 +176,22 @@ def normal_height(height: np.ndarray, slope: np.ndarray, r0: float) -> np.ndarra
     while the force's line passes through the ring's centre (no moment on the wheel)."""
     nz = 1.0 / np.sqrt(1.0 + slope**2)
     return height * nz - r0 * (1.0 - nz)
+
+
+def normal_control(height: np.ndarray, rate: np.ndarray, slope: np.ndarray, speed_mps: float, r0: float,
+                   k_over_c: float) -> np.ndarray:
+    """The normal actuator's control (m): ``normal_height`` plus the part of the penetration
+    rate MuJoCo's damper cannot see, (k/c) cos(beta) (dw/dt - V s).
+
+    The damper acts on the actuator's velocity, the ring centre's velocity along the normal;
+    the anchor frame's motion is an input, not a DOF, so the velocity reads the effective plane
+    as fixed in space: a road rate V s (forward speed V, effective slope s). The penetration's
+    true rate has the effective height's rate dw/dt instead (both times cos(beta)). Over a short
+    obstacle the tandem cams' slope is not the height's gradient (the 10 mm bar: |dw/dt - V s|
+    up to 1.5 m/s at 40 km/h, ~200 N of damping force), so the difference goes in as control,
+    as the radial tyre's rate term does."""
+    nz = 1.0 / np.sqrt(1.0 + slope**2)
+    return normal_height(height, slope, r0) + k_over_c * nz * (rate - speed_mps * slope)
 
 
 def free_radius(model: mujoco.MjModel, c: str) -> float:

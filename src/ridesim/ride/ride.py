@@ -198,16 +198,18 @@ SPIN_JOINTS = ("wheel_spin", "belt_spin", "patch_spin")
 
 def run_controls(model: mujoco.MjModel, ri, speed_mps: float) -> np.ndarray:
     """Controls of a run (len(ri.t) x nu): the speed servo's set point (m/s) and each tyre's
-    road input from a RoadInput ``ri``: height + (c/k) rate (m) for the radial tyre, the
-    height along the effective plane's normal for the rigid ring (ring.py)."""
+    road input from a RoadInput ``ri``: height + (k/c) rate (m) for the radial tyre, the
+    height along the effective plane's normal with its rate term for the rigid ring (ring.py)."""
     control = np.zeros((len(ri.t), model.nu))
     control[:, model.actuator("speed").id] = speed_mps
     for c, _, _ in builder.CORNERS:
         i = model.actuator(f"tyre_{c}").id
+        k_over_c = model.actuator_biasprm[i, 2] / -model.actuator_gainprm[i, 0]
         if ring.is_ring(model, c):  # rigid ring (its tilt: the anchors)
-            control[:, i] = ring.normal_height(ri.height[c], ri.slope[c], ring.free_radius(model, c))
+            control[:, i] = ring.normal_control(ri.height[c], ri.rate[c], ri.slope[c], speed_mps,
+                                                ring.free_radius(model, c), k_over_c)
         else:
-            control[:, i] = ri.height[c] + model.actuator_biasprm[i, 2] / -model.actuator_gainprm[i, 0] * ri.rate[c]
+            control[:, i] = ri.height[c] + k_over_c * ri.rate[c]
     return control
 
 

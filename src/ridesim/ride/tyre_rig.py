@@ -204,12 +204,14 @@ def run(vehicle: Vehicle, axle_name: str, road_spec, speed_kph: float, duration_
     grid = np.arange(min(dist[0], 0.0) - 1.0, dist[-1] + 1.0, 0.0005)
     h_eff, s_eff = tyre.effective_profile(grid, road.height(grid, "left"), cams)
     height, slope = np.interp(dist, grid, h_eff), np.interp(dist, grid, s_eff)
+    rate = np.interp(dist, grid, np.gradient(h_eff, grid)) * v
     d = settle(rig)
     for name in ("wheel_spin", "belt_spin", "patch_spin"):
         d.qvel[m.jnt_dofadr[m.joint(f"{name}_rig").id]] = -v / rig.rolling_radius
     d.qvel[m.jnt_dofadr[m.joint("axle_x").id]] = -v
     control = np.zeros((nstep, m.nu + 7))
-    control[:, m.actuator("tyre_rig").id] = ring.normal_height(height, slope, rig.ring.r0)
+    control[:, m.actuator("tyre_rig").id] = ring.normal_control(height, rate, slope, v, rig.ring.r0,
+                                                                rig.ring.k_z / rig.ring.c_residual)
     control[:, m.actuator("speed").id] = v
     control[:, m.nu:m.nu + 3], control[:, m.nu + 3:] = ring.anchor_path(d.mocap_pos[0].copy(), v * t, slope)
     ring.set_inputs(m, d, control[0])
