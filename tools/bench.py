@@ -218,6 +218,7 @@ def run_breakdown(v, duration_s: float) -> dict:
     t0 = time.perf_counter()
     eq = statics.solve(vp, model, warm.preloads, warm)
     out["equilibrium_warm_settle_s"] = time.perf_counter() - t0
+    spec = spec.resolved(vp)  # the model's own step, as ride.prepare takes it
     nstep = int(round(spec.duration_s / spec.timestep_s))
     t_ctrl = np.arange(nstep) * spec.timestep_s
     road_input._PROFILES.clear()
@@ -461,12 +462,12 @@ def table(res: dict) -> str:
             L.append(f"   {a:6} {'x'.join(map(str, r['shape'])):>7} {r['fd_ms']:9.2f} {r['ift_ms']:9.2f} "
                      f"{r['speedup_ift_vs_fd']:6.1f}x {r['max_rel_difference_fd_vs_ift']:15.1e}")
     b = res.get("bar_run")
-    if b:
-        L.append(f"3. Bar run, {b['model']['nstep']} steps of {b['model']['timestep_s'] * 1e3:g} ms "
-                 f"(nv {b['model']['nv']}): prepare {b['prepare_s']:.3f} s")
-        L.append(f"   ridesim rollout {b['rollout_median_s']:.3f} s (RTF {b['rtf_rollout']:.1f}), + post-processing "
-                 f"{b['postprocess_median_s']:.3f} s; bare mj_step {b['bare_mj_step_median_s']:.3f} s "
-                 f"(RTF {b['rtf_bare']:.1f}); rollout vs bare {100 * b['overhead_vs_bare']:+.1f} %")
+    for name, m in (b or {}).get("models", {}).items():  # bench_ride's cases, side by side
+        L.append(f"3. Bar run, {name}: {m['nstep']} steps of {m['timestep_s'] * 1e3:g} ms "
+                 f"(nv {m['nv']}, {m['integrator']}): prepare {m['prepare_s']:.3f} s")
+        L.append(f"   ridesim rollout {m['rollout_median_s']:.3f} s (RTF {m['rtf_rollout']:.1f}), + post-processing "
+                 f"{m['postprocess_median_s']:.3f} s; bare mj_step {m['bare_mj_step_median_s']:.3f} s "
+                 f"(RTF {m['rtf_bare']:.1f}); rollout vs bare {100 * m['overhead_vs_bare']:+.1f} %")
     r = res.get("ride_matrix")
     if r:
         L.append(f"4. Ride design matrix, both axles: {r['runs']} runs of {r['run']['duration_s']:g} s "
