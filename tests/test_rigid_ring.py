@@ -176,6 +176,17 @@ def test_tyre_command_json_and_outputs(cli, tmp_path):
     assert all(x["tir_hz"] is None or abs(x["model_hz"] / x["tir_hz"] - 1) < 0.01 for x in m)
 
 
+
+@pytest.mark.parametrize("args, expect", [
+    (("--timestep", "0"), "--timestep: found 0.0, expected a number in 1e-05..0.005 s"),
+    (("--timestep", "1e-5", "--duration", "100"), "10000000 steps; expected at most 600000"),
+])
+def test_tyre_rig_refuses_a_bad_step_in_one_line(cli, tmp_path, args, expect):
+    """A zero step divided by zero and ten million steps would fill the memory: one line, exit 2, nothing written."""
+    r = cli("tyre", "--road", "bar", *args, "-o", tmp_path / "rig.npz")
+    assert r.returncode == 2 and expect in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
+    assert not (tmp_path / "rig.npz").exists()
+
 # --- bad property files ----------------------------------------------------------------------
 GOOD = PUBLISHED.read_text()
 BAD_TIR = {

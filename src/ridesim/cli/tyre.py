@@ -9,7 +9,7 @@ from ridesim.outputs import OutputPlan
 def cmd_tyre(args) -> int:
     """`ridesim tyre`: the rigid-ring tyre of one axle on the rig (modes, static stiffness, a road)."""
     v = _vehicle(args)
-    for name in ("speed", "duration", "output", "plot"):
+    for name in ("speed", "duration", "timestep", "output", "plot"):
         if getattr(args, name) is not None and args.road is None:
             raise UserError(f"--{name} applies to a rig run: give --road SPEC too")
     with OutputPlan() as plan:
@@ -37,7 +37,8 @@ def _tyre_rig(v, args, npz, png) -> dict:
 
         road = roads.load_road_file(args.road) if args.road.endswith(".toml") else args.road
         speed = 40.0 if args.speed is None else args.speed
-        r = tyre_rig.run(v, args.axle, road, speed, args.duration, args.timestep)
+        r = tyre_rig.run(v, args.axle, road, speed, args.duration,
+                         tyre_rig.TIMESTEP_S if args.timestep is None else args.timestep)
         out["run"] = {"road": road, "speed_kph": speed, **tyre_rig.event_summary(r)}
         if npz:
             r.save(npz)
@@ -74,7 +75,7 @@ def add_parser(sub, add) -> None:
     ty.add_argument("--speed", type=float, default=None, metavar="KPH", help="default 40")
     ty.add_argument("--duration", type=float, default=None, metavar="S",
                     help="default: until 1 m past the road's feature")
-    ty.add_argument("--timestep", type=float, default=0.0005, metavar="S")
+    ty.add_argument("--timestep", type=float, default=None, metavar="S", help="default 0.5 ms")
     ty.add_argument("-o", "--output", default=None, metavar="FILE.npz", help="save t, fx, fz, omega")
     ty.add_argument("--plot", default=None, metavar="FILE.png")
     ty.add_argument("--json", action="store_true")

@@ -19,6 +19,7 @@ from ridesim.files import atomic_path
 from ridesim.model import builder, ring, statics
 from ridesim.ride import road_input, tyre
 from ridesim.roads import roads
+from ridesim.vehicle import bounds
 from ridesim.vehicle.rigid_ring import RingTyre
 from ridesim.vehicle.vehicle import Vehicle
 
@@ -189,15 +190,22 @@ def run(vehicle: Vehicle, axle_name: str, road_spec, speed_kph: float, duration_
     """Roll the axle's tyre over ``road_spec`` at ``speed_kph`` (default duration: past the road's features)."""
     if not (np.isfinite(speed_kph) and 1.0 <= speed_kph <= 250.0):
         raise UserError(f"--speed: found {speed_kph!r}, expected a number in 1..250 km/h")
+    for flag, x, (lo, hi) in (("--timestep", timestep_s, bounds.RUN["timestep_s"]),
+                              ("--duration", duration_s, bounds.RUN["duration_s"])):
+        if x is not None and not (np.isfinite(x) and lo <= x <= hi):
+            raise UserError(f"{flag}: found {x!r}, expected a number in {lo:g}..{hi:g} s")
     v = speed_kph / 3.6
     road = roads.road_from_spec(road_spec)
-    rig = build(vehicle, axle_name, v)
-    m = rig.model
-    m.opt.timestep = timestep_s
     if duration_s is None:
         end = getattr(road, "position", 5.0) + getattr(road, "length", 0.0) + 1.0
         duration_s = LEAD_IN_S + end / v
     nstep = int(round(duration_s / timestep_s))
+    if nstep > bounds.MAX_RUN_STEPS:
+        raise UserError(f"the rig run is {duration_s:g} s at a {timestep_s:g} s step, {nstep} steps; expected at most "
+                        f"{bounds.MAX_RUN_STEPS} (a shorter --duration or a longer --timestep)")
+    rig = build(vehicle, axle_name, v)
+    m = rig.model
+    m.opt.timestep = timestep_s
     t = np.arange(nstep) * timestep_s
     cams = road_input.cam_params(vehicle.with_tyre_model("rigid_ring"), axle_name)
     dist = v * t - v * LEAD_IN_S
