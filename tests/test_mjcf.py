@@ -374,7 +374,7 @@ def test_link_closure_in_the_cleat_run(default_run, builtin):
             worst = max(worst, float(gap.max()))
     assert n_links == 2 + 10
     assert worst < 5e-5, f"closure error {worst * 1e3:.4f} mm"
-    assert worst < 2.5e-5, f"README claims < 0.025 mm; found {worst * 1e3:.4f} mm"  # measured 0.0197
+    assert worst < 2.5e-5, f"README claims < 0.025 mm; found {worst * 1e3:.4f} mm"  # measured 0.0186
     assert res.max_link_violation_m < 5e-5
     # the run did load the linkage: the tyre loads swing by > 1 kN over the cleat
     assert np.ptp(res.tyre_load_n["fr"]) > 1000.0
