@@ -361,3 +361,26 @@ def test_tir_values_that_give_no_tyre_at_the_static_load_are_refused(overrides, 
     r = cli("vehicle", "check", car)
     assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, r.stderr
     assert "axles.front.tyre" in r.stderr and expect in r.stderr, r.stderr
+
+
+def test_a_bushing_on_a_rigid_ring_car_is_judged_by_its_own_mode(builtin):
+    """The step check of bushings condenses out the ring's contact patch (a ~1.9 kHz spin on
+    the contact spring, overdamped by the implicit slip damper), which refused every rigid-ring
+    car with any bushing: the strut-top mount of the force-element example has the same
+    stiffest mode (its own) on the ring car as on the envelope car, and passes the 0.8 ms step."""
+    from dataclasses import replace
+
+    from ridesim.model import builder, elements
+
+    example = vehicle.load(Path(__file__).resolve().parents[1] / "docs/examples/sedan_force_elements.toml")
+    mount = {"strut_top": example.axle("front").bushings["strut_top"]}
+    hz = {}
+    for model in ("rigid_ring", "envelope"):
+        car = builtin.with_tyre_model(model)
+        car = car.with_axle(replace(car.axle("front"), bushings=mount))
+        compiled = builder.build(car, statics.first_estimate(car))[0].compile()
+        omega, joint = elements.stiffest_mode(compiled)
+        hz[model] = omega / (2 * np.pi)
+        assert joint.startswith("strut_top_"), joint
+        elements.check_step(compiled, car)  # no StaticsError
+    assert abs(hz["rigid_ring"] / hz["envelope"] - 1) < 0.01, hz

@@ -123,7 +123,12 @@ MAX_OMEGA_DT = 1.25  # explicit joint/tendon stiffness: beyond this the Euler st
 def stiffest_mode(model: mujoco.MjModel, qpos: np.ndarray | None = None) -> tuple[float, str]:
     """Highest natural frequency (rad/s) of the model's passive and actuator stiffness on its
     mass matrix, constraints left out (the bushings' free modes), and the joint that leads it.
-    Stiffness by central differences of the generalised forces (MuJoCo's own)."""
+    Stiffness by central differences of the generalised forces (MuJoCo's own).
+
+    A rigid ring's contact patch (``patch_spin_<c>``) is condensed out (statically: its
+    near-massless spin on the contact spring is a ~1.9 kHz undamped mode, but that spring is in
+    series with the slip damper that implicitfast integrates implicitly, so the mode is
+    overdamped and stable at any step; counted, it refused every rigid-ring car with a bushing)."""
     data = mujoco.MjData(model)
     if qpos is not None:
         data.qpos[:] = qpos
@@ -143,9 +148,14 @@ def stiffest_mode(model: mujoco.MjModel, qpos: np.ndarray | None = None) -> tupl
             mujoco.mj_fwdVelocity(model, d)
             mujoco.mj_fwdActuation(model, d)
             stiff[:, i] -= s * (d.qfrc_passive + d.qfrc_actuator) / (2 * h)
-    w, vec = np.linalg.eig(np.linalg.solve(mass, stiff))
+    patch = np.array([model.joint(model.dof_jntid[i]).name.startswith("patch_spin_") for i in range(model.nv)])
+    keep = ~patch
+    k = stiff[np.ix_(keep, keep)]
+    if patch.any():
+        k = k - stiff[np.ix_(keep, patch)] @ np.linalg.pinv(stiff[np.ix_(patch, patch)]) @ stiff[np.ix_(patch, keep)]
+    w, vec = np.linalg.eig(np.linalg.solve(mass[np.ix_(keep, keep)], k))
     j = int(np.argmax(w.real))
-    dof = int(np.argmax(np.abs(vec[:, j].real)))
+    dof = int(np.flatnonzero(keep)[np.argmax(np.abs(vec[:, j].real))])
     return float(np.sqrt(max(w[j].real, 0.0))), model.joint(model.dof_jntid[dof]).name
 
 
