@@ -455,6 +455,21 @@ def test_an_edited_road_file_gets_a_new_store_key(tmp_path, builtin):
         assert sweep.Task(base, {"road": road}).key == before
     assert roads.source_file("bar:height_mm=10") is None and roads.source_file({"kind": "bar"}) is None
 
+
+def test_a_road_file_is_hashed_once_per_version(tmp_path, builtin, monkeypatch):
+    """A task's key is asked for several times per run: the file (a CRG can be hundreds of MB)
+    is read once while its size and mtime stay, and again once it changes."""
+    path = tmp_path / "road.csv"
+    path.write_text("x_m,h_left_m,h_right_m\n0,0,0\n100,0,0\n")
+    reads = []
+    real = Path.read_bytes
+    monkeypatch.setattr(Path, "read_bytes", lambda self: reads.append(self) or real(self))
+    task = sweep.Task(builtin.to_toml(), {"road": f"csv:path={path}"})
+    first = {task.key for _ in range(5)}
+    assert len(first) == 1 and len(reads) == 1
+    path.write_text("x_m,h_left_m,h_right_m\n0,0,0\n50,0.01,0.01\n100,0,0\n")
+    assert task.key not in first and len(reads) == 2
+
 @pytest.mark.parametrize("executor", ["serial", "threads"])
 def test_a_diverging_run_is_a_failed_row_on_every_executor(builtin, executor):
     """MuJoCo resets a diverged state and rollout repeats it: that must not pass as a result."""

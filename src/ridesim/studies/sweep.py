@@ -73,10 +73,21 @@ class Task:
         return hashlib.sha256(blob.encode()).hexdigest()[:32]
 
 
+_DIGESTS: dict[tuple, str] = {}
+
+
 def _file_digest(path: str) -> str:
-    """sha256 of a file's bytes ("unreadable" if it cannot be read: the run then reports why)."""
+    """sha256 of a file's bytes ("unreadable" if it cannot be read: the run then reports why).
+
+    Kept per (path, size, mtime): a task's key is asked for several times per run, and a
+    measured road (CRG) can be hundreds of MB."""
     try:
-        return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+        p = Path(path).resolve()
+        st = p.stat()
+        stamp = (str(p), st.st_size, st.st_mtime_ns)
+        if stamp not in _DIGESTS:
+            _DIGESTS[stamp] = hashlib.sha256(p.read_bytes()).hexdigest()
+        return _DIGESTS[stamp]
     except OSError:
         return "unreadable"
 
