@@ -460,3 +460,12 @@ def test_the_speed_servo_holds_the_fastest_run_it_accepts(builtin):
     heave = {kph: next(m.hz for m in linear.modes(linear.prepare(builtin, ride.RunSpec(speed_kph=kph, tyre="envelope")))
                        if m.name == "heave") for kph in (40.0, top)}
     assert abs(heave[top] / heave[40.0] - 1.0) < 0.01, heave
+
+
+def test_a_run_with_the_models_own_step_is_checked_at_every_step_a_model_can_have():
+    """timestep_s None is 0.5 ms or 0.8 ms (rigid rings): a window that only the finer step
+    leaves is refused when the spec is made, not by every row of a study at prepare."""
+    ride.RunSpec(duration_s=0.29, timestep_s=0.0005)  # 580 steps: 0.04 s after the settle
+    with pytest.raises(ride.RunError, match="at a 0.8 ms step"):
+        ride.RunSpec(duration_s=0.29)  # 362 steps of 0.8 ms: 0.0396 s
+    ride.RunSpec(duration_s=0.2905)

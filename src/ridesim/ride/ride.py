@@ -64,15 +64,17 @@ class RunSpec:
                 raise RunError(f"{name}: found {v!r}, expected a number in {lo:g}..{hi:g}")
         if self.settle_s >= self.duration_s:
             raise RunError(f"settle_s ({self.settle_s:g} s) must be shorter than duration_s ({self.duration_s:g} s)")
-        dt = builder.TIMESTEP_S if self.timestep_s is None else self.timestep_s  # the smallest default
-        nstep = int(round(self.duration_s / dt))
-        if nstep > MAX_RUN_STEPS:
-            raise RunError(f"duration_s {self.duration_s:g} s at timestep_s {dt:g} s is {nstep} steps; "
-                           f"expected at most {MAX_RUN_STEPS} (a shorter run or a longer timestep)")
-        if nstep * dt - self.settle_s < MIN_WINDOW_S - 1e-12:
-            raise RunError(f"duration_s {self.duration_s!r} s leaves {nstep * dt - self.settle_s:.4g} s "
-                           f"after settle_s {self.settle_s:g} s; expected a metrics window of at least "
-                           f"{MIN_WINDOW_S:g} s (one RMSI interval)")
+        # the step is the model's own when None: check each a model can have (builder.timestep)
+        steps = (builder.TIMESTEP_S, builder.RING_TIMESTEP_S) if self.timestep_s is None else (self.timestep_s,)
+        for dt in steps:
+            nstep = int(round(self.duration_s / dt))
+            if nstep > MAX_RUN_STEPS:
+                raise RunError(f"duration_s {self.duration_s:g} s at timestep_s {dt:g} s is {nstep} steps; "
+                               f"expected at most {MAX_RUN_STEPS} (a shorter run or a longer timestep)")
+            if nstep * dt - self.settle_s < MIN_WINDOW_S - 1e-12:
+                raise RunError(f"duration_s {self.duration_s!r} s leaves {nstep * dt - self.settle_s:.4g} s "
+                               f"after settle_s {self.settle_s:g} s at a {dt * 1e3:g} ms step; expected a metrics "
+                               f"window of at least {MIN_WINDOW_S:g} s (one RMSI interval)")
 
     @property
     def speed_mps(self) -> float:
