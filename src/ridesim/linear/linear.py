@@ -125,11 +125,6 @@ def linearise(prep: ride.PreparedRun, eps: float = FD_EPS) -> LinearModel:
     data = mujoco.MjData(model)
     mujoco.mj_setState(model, data, prep.initial_state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
     u0 = flat_controls(prep)
-    speed = model.actuator("speed").id
-    lo, hi = model.actuator_ctrlrange[speed]
-    if model.actuator_ctrllimited[speed] and not lo <= u0[speed] <= hi:
-        raise LinearError(f"speed_kph: found {prep.spec.speed_kph:g}, above the {3.6 * hi:g} km/h the generated "
-                          "model's speed servo can hold; the car would not run at a steady speed")
     data.ctrl[:] = u0
     mujoco.mj_forward(model, data)
     nx = 2 * model.nv + model.na
