@@ -21,7 +21,7 @@ from ridesim.ride import metrics
 from ridesim.vehicle import bounds
 from ridesim.errors import UserError
 from ridesim.files import atomic_path
-from ridesim.model import builder, elements, ring, statics
+from ridesim.model import builder, ring, statics
 from ridesim.ride.road_input import road_input
 from ridesim.vehicle.vehicle import TYRE_MODELS, Vehicle, si, to_mm
 
@@ -158,18 +158,15 @@ def _run_model(vehicle: Vehicle, reference: Vehicle | None, road, speed_mps: flo
     """The run's compiled model (road, speed) at its flat-road equilibrium: (model, equilibrium).
 
     One build and compile: a car whose equilibrium is not known yet is solved on this very model
-    (the road and the speed do not enter the statics: the road is the tyres' control, flat here,
-    and damping does nothing at rest), which is the model statics.flat_road would solve bitwise."""
+    (statics.solved_model, which statics.flat_road is too)."""
     key = _equilibrium_key(vehicle, reference)
     eq = _EQUILIBRIA.get(key)
-    warm = None if eq is not None or reference is None else equilibrium(reference)
-    preloads = eq.preloads if eq is not None else warm.preloads if warm is not None else \
-        statics.first_estimate(vehicle)
-    spec, _ = builder.build(vehicle, preloads, road=road, speed_mps=speed_mps, textures=textures)
-    model = spec.compile()
-    if eq is None:
-        elements.check_step(model, vehicle)
-        eq = _EQUILIBRIA[key] = statics.solve(vehicle, model, preloads, warm)
+    if eq is not None:
+        spec, _ = builder.build(vehicle, eq.preloads, road=road, speed_mps=speed_mps, textures=textures)
+        return spec.compile(), eq
+    warm = equilibrium(reference) if reference is not None else None
+    model, eq = statics.solved_model(vehicle, warm, road=road, speed_mps=speed_mps, textures=textures)
+    _EQUILIBRIA[key] = eq
     return model, eq
 
 
