@@ -193,7 +193,7 @@ def ride_tasks(v, duration_s: float):
 
 def run_breakdown(v, duration_s: float) -> dict:
     """Where one perturbed run's time goes (the steps of ride.prepare / simulate, in order)."""
-    from ridesim.model import builder, statics, vehicle_model
+    from ridesim.model import builder, statics
 
     clear_caches()
     spec = ride.RunSpec(duration_s=duration_s)
@@ -209,15 +209,6 @@ def run_breakdown(v, duration_s: float) -> dict:
     t0 = time.perf_counter()
     warm = ride.equilibrium(ref)
     out["reference_equilibrium_cold_s (once per process)"] = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    b_spec, _ = builder.build(vp, warm.preloads)
-    out["equilibrium_build_s"] = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    model = b_spec.compile()
-    out["equilibrium_compile_s"] = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    eq = statics.solve(vp, model, warm.preloads, warm)
-    out["equilibrium_warm_settle_s"] = time.perf_counter() - t0
     spec = spec.resolved(vp)  # the model's own step, as ride.prepare takes it
     nstep = int(round(spec.duration_s / spec.timestep_s))
     t_ctrl = np.arange(nstep) * spec.timestep_s
@@ -228,15 +219,21 @@ def run_breakdown(v, duration_s: float) -> dict:
     t0 = time.perf_counter()
     road_input.road_input(vp, spec.road, spec.speed_mps, t_ctrl)
     out["road_input_cached_s"] = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    vehicle_model.build_vehicle_model(vp, road=ri.road, equilibrium=eq)
-    out["run_model_build_and_compile_s"] = time.perf_counter() - t0
+    t0 = time.perf_counter()  # the run model, as ride.prepare builds it once (statics.solved_model)
+    b_spec, _ = builder.build(vp, warm.preloads, road=ri.road, speed_mps=spec.speed_mps, textures=False)
+    out["run_model_build_s"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     builder.modal_coupling(vp)
     out["of_which_modal_coupling_per_build_s"] = time.perf_counter() - t0
     t0 = time.perf_counter()
-    ride.equilibrium(vp, ref)  # the same three steps as ride.prepare does them (then cached)
-    out["equilibrium_warm_total_s"] = time.perf_counter() - t0
+    model = b_spec.compile()
+    out["run_model_compile_s"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    statics.solve(vp, model, warm.preloads, warm)
+    out["equilibrium_warm_newton_s"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    ride.prepare(vp, spec, ref)  # the steps above in one call (the reference's equilibrium known)
+    out["prepare_total_s"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     prep = ride.prepare(vp, spec, ref)
     out["prepare_total_with_equilibrium_cached_s"] = time.perf_counter() - t0

@@ -75,16 +75,15 @@ def check(vehicle: Vehicle) -> None:
         elements.check_step(builder.build(vehicle, preloads)[0].compile(), vehicle)
 
 
-def build_vehicle_model(vehicle: Vehicle, road=None, equilibrium: statics.Equilibrium | None = None,
-                        speed_mps: float = builder.DESIGN_SPEED_MPS) -> VehicleModel:
-    """Build and settle (or reuse a flat-road ``equilibrium``) the full vehicle (``speed_mps``:
-    the speed a rigid ring's slip damper is set for)."""
+def build_vehicle_model(vehicle: Vehicle, equilibrium: statics.Equilibrium | None = None) -> VehicleModel:
+    """Build and settle (or reuse a flat-road ``equilibrium``) the full vehicle, as written to MJCF
+    (a run builds its own model: ride.prepare)."""
     from ridesim import mjlog
 
     mjlog.install()
     if equilibrium is None:
         equilibrium = statics.flat_road(vehicle)
-    spec, b = builder.build(vehicle, equilibrium.preloads, road=road, speed_mps=speed_mps)
+    spec, b = builder.build(vehicle, equilibrium.preloads)
     spec.add_key(name=KEY_SETTLED, qpos=equilibrium.qpos, ctrl=np.zeros(len(spec.actuators)))
     model = spec.compile()
     return VehicleModel(vehicle, spec, model, equilibrium, b.assets)
