@@ -180,12 +180,22 @@ def test_tyre_command_json_and_outputs(cli, tmp_path):
 @pytest.mark.parametrize("args, expect", [
     (("--timestep", "0"), "--timestep: found 0.0, expected a number in 1e-05..0.005 s"),
     (("--timestep", "1e-5", "--duration", "100"), "10000000 steps; expected at most 600000"),
+    (("--timestep", "nan"), "--timestep: found nan, expected a number in 1e-05..0.005 s"),
+    (("--timestep", "abc"), "--timestep: invalid float value: 'abc'"),
+    (("--duration", "-1"), "--duration: found -1.0, expected a number in 0.1..120 s"),
+    (("--speed", "300"), "--speed: found 300.0, expected a number in 1..250 km/h"),
 ])
 def test_tyre_rig_refuses_a_bad_step_in_one_line(cli, tmp_path, args, expect):
     """A zero step divided by zero and ten million steps would fill the memory: one line, exit 2, nothing written."""
     r = cli("tyre", "--road", "bar", *args, "-o", tmp_path / "rig.npz")
     assert r.returncode == 2 and expect in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
     assert not (tmp_path / "rig.npz").exists()
+
+
+def test_tyre_rig_step_without_a_road_is_refused(cli, tmp_path):
+    r = cli("tyre", "--timestep", "0.001", "-o", tmp_path / "rig.npz")
+    assert r.returncode == 2 and "--timestep applies to a rig run: give --road SPEC too" in r.stderr, r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1 and not (tmp_path / "rig.npz").exists()
 
 # --- bad property files ----------------------------------------------------------------------
 GOOD = PUBLISHED.read_text()

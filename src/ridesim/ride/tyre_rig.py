@@ -188,12 +188,11 @@ class RigRun:
 def run(vehicle: Vehicle, axle_name: str, road_spec, speed_kph: float, duration_s: float | None = None,
         timestep_s: float = TIMESTEP_S) -> RigRun:
     """Roll the axle's tyre over ``road_spec`` at ``speed_kph`` (default duration: past the road's features)."""
-    if not (np.isfinite(speed_kph) and 1.0 <= speed_kph <= 250.0):
-        raise UserError(f"--speed: found {speed_kph!r}, expected a number in 1..250 km/h")
-    for flag, x, (lo, hi) in (("--timestep", timestep_s, bounds.RUN["timestep_s"]),
-                              ("--duration", duration_s, bounds.RUN["duration_s"])):
+    for flag, x, key, unit in (("--speed", speed_kph, "speed_kph", "km/h"), ("--timestep", timestep_s, "timestep_s", "s"),
+                               ("--duration", duration_s, "duration_s", "s")):
+        lo, hi = bounds.RUN[key]  # a run's own bounds
         if x is not None and not (np.isfinite(x) and lo <= x <= hi):
-            raise UserError(f"{flag}: found {x!r}, expected a number in {lo:g}..{hi:g} s")
+            raise UserError(f"{flag}: found {x!r}, expected a number in {lo:g}..{hi:g} {unit}")
     v = speed_kph / 3.6
     road = roads.road_from_spec(road_spec)
     if duration_s is None:
