@@ -83,8 +83,9 @@ LATER_CRASHES = {
                          "axles.front.tyre.stiffness_n_per_mm", ">= 10"),
     "zero target curve": ("toe_deg = [-0.15, -0.03, 0.0, -0.09, -0.35]", "toe_deg = [0.0, 0.0, 0.0, 0.0, 0.0]",
                           "axles.front.targets.toe_deg", "not identically zero"),
-    "springs too soft to carry the car": ("rate_n_per_mm = 28.0", "rate_n_per_mm = 1.0", "axles.front",
-                                          "expected"),
+    "springs too soft to carry the car": ("rate_n_per_mm = 28.0", "rate_n_per_mm = 1.0",
+                                          "axles.front.spring.rate_n_per_mm",
+                                          "more than its installed length of 465 mm; expected"),
 }
 
 
