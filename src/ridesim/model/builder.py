@@ -604,7 +604,7 @@ def timestep(vehicle: Vehicle) -> float:
     implicitfast costs ~12 us a step more than Euler here (48 against 31 us at nv 63 against
     47), so at 0.5 ms a rigid-ring run is slower than 12x real time; its stiff part (the slip
     damper) is implicit, so the step is set by accuracy: at 0.8 ms the paper test's RMSI is
-    1.2-1.4 % (z) and 0.2-0.4 % (x) below a 0.5 ms run, 25 steps fill half an RMSI interval
+    1.2-1.4 % (z) and 0.1-0.4 % (x) below a 0.5 ms run, 25 steps fill half an RMSI interval
     (README, "Rigid ring against envelope on the paper's test").
     """
     return RING_TIMESTEP_S if _has_ring(vehicle) else TIMESTEP_S
