@@ -394,3 +394,34 @@ def test_a_bushing_on_a_rigid_ring_car_is_judged_by_its_own_mode(builtin):
         assert joint.startswith("strut_top_"), joint
         elements.check_step(compiled, car)  # no StaticsError
     assert abs(hz["rigid_ring"] / hz["envelope"] - 1) < 0.01, hz
+
+
+def test_a_bushing_is_checked_for_the_step_the_run_asks_for(builtin):
+    """The example's lower-arm bushing (344 Hz) is too stiff for the ring car's own 0.8 ms step
+    and fine at 0.5 ms (MAX_OMEGA_DT between the two): a run at --timestep 0.0005 runs (it was
+    refused for the 0.8 ms step it would not take), alone and warm-started from a reference
+    with the same bushing; a run at the model's own step is refused, also once the car's
+    equilibrium is known."""
+    from dataclasses import replace
+
+    from ridesim.design import design_matrix
+    from ridesim.model import builder, elements
+
+    example = vehicle.load(Path(__file__).resolve().parents[1] / "docs/examples/sedan_force_elements.toml")
+    car = builtin.with_axle(replace(builtin.axle("front"), bushings=example.axle("front").bushings))
+    omega, joint = elements.stiffest_mode(builder.build(car, statics.first_estimate(car))[0].compile())
+    assert joint.startswith("lower_arm_") and omega * 0.0005 < elements.MAX_OMEGA_DT < omega * 0.0008, omega
+    ride._EQUILIBRIA.clear()
+    spec = ride.RunSpec(timestep_s=0.0005, duration_s=0.3)
+    assert ride.prepare(car, spec).model.opt.timestep == 0.0005
+    ax = car.axle("rear")
+    moved = car.with_axle(ax.with_hardpoints(design_matrix.moved_hardpoints(ax, (design_matrix.axle_dps(ax)[0],),
+                                                                              (1.0,))))
+    ride._EQUILIBRIA.clear()
+    ride.prepare(moved, spec, car)  # the reference solved as its warm start
+    refused = r"axles\.front\.bushings\.lower_arm: .* too stiff for the 0\.8 ms step"
+    with pytest.raises(statics.StaticsError, match=refused):  # its equilibrium known from the 0.5 ms run
+        ride.prepare(car, ride.RunSpec(duration_s=0.3))
+    ride._EQUILIBRIA.clear()
+    with pytest.raises(statics.StaticsError, match=refused):  # solved for this run
+        ride.prepare(car, ride.RunSpec(duration_s=0.3))

@@ -159,14 +159,15 @@ def stiffest_mode(model: mujoco.MjModel, qpos: np.ndarray | None = None) -> tupl
     return float(np.sqrt(max(w[j].real, 0.0))), model.joint(model.dof_jntid[dof]).name
 
 
-def check_step(model: mujoco.MjModel, vehicle, qpos: np.ndarray | None = None) -> None:
-    """Refuse bushings too stiff for the model's time step (one line naming the key)."""
+def check_step(model: mujoco.MjModel, vehicle, qpos: np.ndarray | None = None, dt: float | None = None) -> None:
+    """Refuse bushings too stiff for the time step ``dt`` (s; default: the model's own) in one
+    line naming the key."""
     if not any(vehicle.axle(a).bushings for a in ("front", "rear")):
         return
     from ridesim.model.statics import StaticsError
 
     omega, joint = stiffest_mode(model, qpos)
-    dt = model.opt.timestep
+    dt = model.opt.timestep if dt is None else dt
     if omega * dt <= MAX_OMEGA_DT:
         return
     corner = joint.rsplit("_", 1)[-1]

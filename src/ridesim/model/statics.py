@@ -316,18 +316,19 @@ def solve(vehicle: Vehicle, model: mujoco.MjModel, preloads: builder.Preloads,
 
 
 def solved_model(vehicle: Vehicle, warm: Equilibrium | None = None, road=None,
-                 speed_mps: float = builder.DESIGN_SPEED_MPS, textures: bool = False):
+                 speed_mps: float = builder.DESIGN_SPEED_MPS, textures: bool = False, step_s: float | None = None):
     """Build the car (first-estimate preloads, or ``warm``'s), compile it and solve its static
     state: (model, equilibrium). ``road``, ``speed_mps``, ``textures``: a run's model (builder.build);
     they do not enter the statics (the road is the tyres' control, flat here, and damping does
-    nothing at rest), so the equilibrium is the flat-road one bitwise."""
+    nothing at rest), so the equilibrium is the flat-road one bitwise. ``step_s``: the step the
+    model will run at, for the bushing check (default: its own)."""
     preloads = warm.preloads if warm is not None else first_estimate(vehicle)
     spec, _ = builder.build(vehicle, preloads, road=road, speed_mps=speed_mps, textures=textures)
     model = spec.compile()
-    elements.check_step(model, vehicle)
+    elements.check_step(model, vehicle, dt=step_s)
     return model, solve(vehicle, model, preloads, warm)
 
 
-def flat_road(vehicle: Vehicle, warm: Equilibrium | None = None) -> Equilibrium:
+def flat_road(vehicle: Vehicle, warm: Equilibrium | None = None, step_s: float | None = None) -> Equilibrium:
     """The car's static state on the flat road (solved_model's equilibrium)."""
-    return solved_model(vehicle, warm)[1]
+    return solved_model(vehicle, warm, step_s=step_s)[1]

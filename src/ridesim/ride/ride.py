@@ -21,7 +21,7 @@ from ridesim.ride import metrics
 from ridesim.vehicle import bounds
 from ridesim.errors import UserError
 from ridesim.files import atomic_path
-from ridesim.model import builder, ring, statics
+from ridesim.model import builder, elements, ring, statics
 from ridesim.ride.road_input import road_input
 from ridesim.vehicle.vehicle import TYRE_MODELS, Vehicle, si, to_mm
 
@@ -134,6 +134,7 @@ class RunResult:
 
 # --- set-up ----------------------------------------------------------------------------
 _EQUILIBRIA: dict[str, statics.Equilibrium] = {}
+_STEP_CHECKED: set[tuple[str, float]] = set()  # (equilibrium key, step) whose bushings passed elements.check_step
 
 
 def _equilibrium_key(vehicle: Vehicle, reference: Vehicle | None) -> str:
@@ -141,21 +142,27 @@ def _equilibrium_key(vehicle: Vehicle, reference: Vehicle | None) -> str:
     return hashlib.sha256(blob.encode()).hexdigest()  # cold and warm-started are different starts
 
 
-def equilibrium(vehicle: Vehicle, reference: Vehicle | None = None) -> statics.Equilibrium:
+def equilibrium(vehicle: Vehicle, reference: Vehicle | None = None, step_s: float | None = None
+                ) -> statics.Equilibrium:
     """Flat-road static equilibrium of a vehicle, computed once per process.
 
     ``reference``: a nearby design (e.g. the unperturbed car of a DP study) whose own
-    equilibrium warm-starts this one; deterministic, since the reference's is.
+    equilibrium warm-starts this one; deterministic, since the reference's is. ``step_s``: the
+    step the car is to run at, which its bushings are checked for when it is solved (default:
+    the model's own).
     """
     key = _equilibrium_key(vehicle, reference)
     if key not in _EQUILIBRIA:
-        warm = equilibrium(reference) if reference is not None else None
-        _EQUILIBRIA[key] = statics.flat_road(vehicle, warm)
+        warm = equilibrium(reference, step_s=step_s) if reference is not None else None
+        _EQUILIBRIA[key] = statics.flat_road(vehicle, warm, step_s)
     return _EQUILIBRIA[key]
 
 
-def _run_model(vehicle: Vehicle, reference: Vehicle | None, road, speed_mps: float, textures: bool):
-    """The run's compiled model (road, speed) at its flat-road equilibrium: (model, equilibrium).
+def _run_model(vehicle: Vehicle, reference: Vehicle | None, road, speed_mps: float, textures: bool,
+               step_s: float):
+    """The run's compiled model (road, speed) at its flat-road equilibrium: (model, equilibrium),
+    its bushings checked for the run's step ``step_s`` (not the model's own: 0.8 ms with rigid
+    rings, where a run at 0.5 ms asks for less).
 
     One build and compile: a car whose equilibrium is not known yet is solved on this very model
     (statics.solved_model, which statics.flat_road is too)."""
@@ -163,10 +170,15 @@ def _run_model(vehicle: Vehicle, reference: Vehicle | None, road, speed_mps: flo
     eq = _EQUILIBRIA.get(key)
     if eq is not None:
         spec, _ = builder.build(vehicle, eq.preloads, road=road, speed_mps=speed_mps, textures=textures)
-        return spec.compile(), eq
-    warm = equilibrium(reference) if reference is not None else None
-    model, eq = statics.solved_model(vehicle, warm, road=road, speed_mps=speed_mps, textures=textures)
-    _EQUILIBRIA[key] = eq
+        model = spec.compile()
+        if (key, step_s) not in _STEP_CHECKED:  # ~6 ms with bushings: once per car and step
+            elements.check_step(model, vehicle, dt=step_s)
+    else:
+        warm = equilibrium(reference, step_s=step_s) if reference is not None else None
+        model, eq = statics.solved_model(vehicle, warm, road=road, speed_mps=speed_mps, textures=textures,
+                                         step_s=step_s)
+        _EQUILIBRIA[key] = eq
+    _STEP_CHECKED.add((key, step_s))
     return model, eq
 
 
@@ -223,7 +235,7 @@ def prepare(vehicle: Vehicle, spec: RunSpec = RunSpec(), reference: Vehicle | No
     t_ctrl = np.arange(nstep) * spec.timestep_s
     v = spec.speed_mps
     ri = road_input(vehicle, spec.road, v, t_ctrl)
-    model, eq = _run_model(vehicle, reference, ri.road, v, textures)
+    model, eq = _run_model(vehicle, reference, ri.road, v, textures, spec.timestep_s)
     data = mujoco.MjData(model)
     data.qpos[:] = eq.qpos
     mujoco.mj_forward(model, data)
