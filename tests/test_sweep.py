@@ -9,11 +9,13 @@ numbers and keeps the store consistent.
 from __future__ import annotations
 
 import csv
+import hashlib
 import json
 import os
 import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -462,13 +464,27 @@ def test_a_road_file_is_hashed_once_per_version(tmp_path, builtin, monkeypatch):
     path = tmp_path / "road.csv"
     path.write_text("x_m,h_left_m,h_right_m\n0,0,0\n100,0,0\n")
     reads = []
-    real = Path.read_bytes
-    monkeypatch.setattr(Path, "read_bytes", lambda self: reads.append(self) or real(self))
+    real = hashlib.file_digest
+    monkeypatch.setattr(hashlib, "file_digest", lambda fh, name: reads.append(fh.name) or real(fh, name))
     task = sweep.Task(builtin.to_toml(), {"road": f"csv:path={path}"})
     first = {task.key for _ in range(5)}
     assert len(first) == 1 and len(reads) == 1
     path.write_text("x_m,h_left_m,h_right_m\n0,0,0\n50,0.01,0.01\n100,0,0\n")
     assert task.key not in first and len(reads) == 2
+
+
+def test_a_road_path_that_is_a_fifo_does_not_block_the_store_key(tmp_path, builtin):
+    """Hashing a FIFO would wait for a writer forever: the key names it instead, and the run's
+    road loader refuses it in one line."""
+    fifo = tmp_path / "road.csv"
+    os.mkfifo(fifo)
+    keys = []
+    worker = threading.Thread(target=lambda: keys.append(sweep.Task(builtin.to_toml(),
+                                                                    {"road": f"csv:path={fifo}"}).key), daemon=True)
+    worker.start()
+    worker.join(10.0)
+    assert not worker.is_alive() and len(keys) == 1 and len(keys[0]) == 32
+    assert sweep._file_digest(str(fifo)) == "not a regular file"
 
 @pytest.mark.parametrize("executor", ["serial", "threads"])
 def test_a_diverging_run_is_a_failed_row_on_every_executor(builtin, executor):

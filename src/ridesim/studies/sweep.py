@@ -27,6 +27,7 @@ import json
 import math
 import multiprocessing as mp
 import os
+import stat
 import threading
 import time
 import traceback
@@ -77,16 +78,20 @@ _DIGESTS: dict[tuple, str] = {}
 
 
 def _file_digest(path: str) -> str:
-    """sha256 of a file's bytes ("unreadable" if it cannot be read: the run then reports why).
+    """sha256 of a regular file's bytes, streamed ("unreadable" or "not a regular file"
+    otherwise, never blocking on a FIFO: the run's road loader then reports why).
 
     Kept per (path, size, mtime): a task's key is asked for several times per run, and a
     measured road (CRG) can be hundreds of MB."""
     try:
         p = Path(path).resolve()
         st = p.stat()
+        if not stat.S_ISREG(st.st_mode):
+            return "not a regular file"
         stamp = (str(p), st.st_size, st.st_mtime_ns)
         if stamp not in _DIGESTS:
-            _DIGESTS[stamp] = hashlib.sha256(p.read_bytes()).hexdigest()
+            with open(p, "rb") as fh:
+                _DIGESTS[stamp] = hashlib.file_digest(fh, "sha256").hexdigest()
         return _DIGESTS[stamp]
     except OSError:
         return "unreadable"
