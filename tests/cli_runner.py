@@ -32,8 +32,8 @@ class CliResult:
 
 
 # per-process caches (module, attribute): a fresh process starts with them empty
-PROCESS_CACHES = (("ridesim.ride.ride", "_EQUILIBRIA"), ("ridesim.ride.ride", "_BUSHING_FITS"),
-                  ("ridesim.ride.ride", "_NOTED_STEPS"), ("ridesim.notes", "_notes"),
+PROCESS_CACHES = (("ridesim.ride.run", "_EQUILIBRIA"), ("ridesim.ride.run", "_BUSHING_FITS"),
+                  ("ridesim.ride.run", "_NOTED_STEPS"), ("ridesim.notes", "_notes"),
                   ("ridesim.model.builder", "_COUPLINGS"), ("ridesim.model.fe_modal", "_PLANS"),
                   ("ridesim.ride.road_input", "_PROFILES"), ("ridesim.studies.sweep", "_DIGESTS"),
                   ("ridesim.studies.sweep", "_PARSED"))

@@ -5,7 +5,7 @@ import pytest
 
 import cli_runner
 from cli_runner import run_in_process as run_cli
-from ridesim.vehicle import vehicle
+from ridesim.vehicle import reader as vehicle
 
 
 SHARED_RESULTS = ("default_run", "quick_report")  # session fixtures that take seconds to make
@@ -67,7 +67,7 @@ def own_caches():
 def default_run(builtin):
     """The paper's ride test on the built-in car (10 x 10 mm bar, 40 km/h, 3 s, its own 0.8 ms step):
     ``(prepared run, sensordata, RunResult)``, run once per session."""
-    from ridesim.ride import ride
+    from ridesim.ride import run as ride
 
     prep = ride.prepare(builtin, ride.RunSpec())
     sd = ride.execute(prep)

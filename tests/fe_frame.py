@@ -316,7 +316,7 @@ def lumped_fe_flex(doc: dict, lump_names: list[str], modes_file: str = "lumps.np
     """The ``[body.flex]`` table that brings back a lumped body exported by ``body export-npz``
     (``lump_names`` in the export's order, node 1 the core): every body-side hardpoint of a
     corner on its mount lump's node, each sensor on its own lump's node."""
-    from ridesim.vehicle import vehicle
+    from ridesim.vehicle import reader as vehicle
 
     node = {name: i + 2 for i, name in enumerate(lump_names)}
     nodes = {}

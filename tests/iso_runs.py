@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from ridesim.linear import linear, linear_response
-from ridesim.ride import metrics, ride
-from ridesim.roads import roads
+from ridesim.linear import model as linear, response as linear_response
+from ridesim.ride import metrics, run as ride
+from ridesim.roads import profiles as roads
 
 ROAD = "iso8608:class=B,seed=1,length_m=300"
 SPEED_KPH = 60.0

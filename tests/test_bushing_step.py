@@ -11,7 +11,7 @@ import pytest
 from pathlib import Path
 
 from ridesim.model import bushing_step
-from ridesim.ride import ride
+from ridesim.ride import run as ride
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "docs/examples/sedan_force_elements.toml"
 
@@ -48,7 +48,7 @@ def test_a_step_too_coarse_to_scale_is_shrunk_and_said(own_caches, cli):
     the car without bushings keeps the step it asked for."""
     from dataclasses import replace
 
-    from ridesim.vehicle import vehicle
+    from ridesim.vehicle import reader as vehicle
 
     example = vehicle.load(EXAMPLE)
     spec = ride.RunSpec(timestep_s=0.002, duration_s=0.6)

@@ -193,7 +193,7 @@ def test_zero_target_index_exits_2(exported_text, cli, tmp_path):
     from dataclasses import replace
 
     from ridesim.design import performance
-    from ridesim.vehicle import vehicle
+    from ridesim.vehicle import reader as vehicle
 
     v = vehicle.parse(exported_text)
     ax = v.axle("rear")

@@ -21,10 +21,10 @@ import tomli_w
 
 import fe_frame
 from ridesim.errors import UserError
-from ridesim.linear import linear
+from ridesim.linear import model as linear
 from ridesim.model import lumped_export
-from ridesim.ride import ride
-from ridesim.vehicle import vehicle
+from ridesim.ride import run as ride
+from ridesim.vehicle import reader as vehicle
 
 ROOT = Path(__file__).resolve().parents[1]
 CARS = {"mcpherson+five_link": None, "double_wishbone": ROOT / "docs" / "examples" / "sla_sedan.toml"}

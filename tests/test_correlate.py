@@ -19,7 +19,7 @@ asammdf = pytest.importorskip("asammdf")
 from ridesim import api, cli  # noqa: E402
 from ridesim.correlate.channels import G  # noqa: E402
 from ridesim.model import modal  # noqa: E402
-from ridesim.ride.ride import POSITIONS  # noqa: E402
+from ridesim.ride.run import POSITIONS  # noqa: E402
 
 DELAY_S, GAIN = 0.137, 1.1
 RUN_ERROR_PCT = 100.0 * (1.0 / GAIN - 1.0)  # (model - test) / test with test = 1.1 model: -9.09 %
@@ -369,7 +369,7 @@ def test_fe_body_shapes_are_the_fe_files_own(tmp_path):
     import fe_frame
 
     from ridesim.model import fe_modal
-    from ridesim.vehicle import vehicle
+    from ridesim.vehicle import reader as vehicle
 
     frame = fe_frame.Frame()
     frame.write_npz(tmp_path / "body.npz", 22)

@@ -18,13 +18,13 @@ import tomli_w
 
 from cli_runner import run_in_process
 from images import assert_drawn_png
-from ridesim.design import design
-from ridesim.vehicle import vehicle
+from ridesim.design import sdf_study as design
+from ridesim.vehicle import reader as vehicle
 from ridesim.design.axiomatic import normalised
-from ridesim.design.design_matrix import hardpoint_tangents
-from ridesim.reports.design_report import outcome
+from ridesim.design.matrix import hardpoint_tangents
+from ridesim.reports.design_tables import outcome
 from ridesim.errors import UserError
-from ridesim.kinematics.kinematics import Linkage, Poses, rotation_from_vector
+from ridesim.kinematics.linkage import Linkage, Poses, rotation_from_vector
 from ridesim.design.performance import performance_index, study_travel
 from ridesim.kinematics.sdf import SDF_NAMES, Corner
 
@@ -383,7 +383,7 @@ def test_cli_design_text_shows_order_beside_the_paper(tmp_path):
 
 def test_a_ride_matrix_goes_through_the_same_classification_and_report(tmp_path):
     """The axiomatic and report code is kind-agnostic: a (made-up) ride matrix of Eq. 11."""
-    from ridesim.reports import design_report
+    from ridesim.reports import design_tables as design_report
 
     frs = ("FR1 driver", "FR2 floor", "FR3 steering", "FR4 vip", "FR5 passenger")
     dps = tuple(f"DP{j + 1} p{j}.z" for j in range(6))

@@ -16,9 +16,9 @@ import pytest
 from images import assert_drawn_png
 
 from ridesim.studies import design_ride as dr
-from ridesim.ride import ride
-from ridesim.vehicle import vehicle
-from ridesim.design.design_matrix import DesignMatrix, axle_dps, moved_hardpoints
+from ridesim.ride import run as ride
+from ridesim.vehicle import reader as vehicle
+from ridesim.design.matrix import DesignMatrix, axle_dps, moved_hardpoints
 from ridesim.errors import UserError
 
 SHORT = ride.RunSpec(duration_s=0.6)

@@ -23,8 +23,8 @@ import pytest
 from scipy.optimize import brentq, least_squares
 from scipy.spatial.transform import Rotation
 
-from ridesim.vehicle import roll, vehicle
-from ridesim.kinematics.kinematics import Linkage, Poses, rotation_from_vector
+from ridesim.vehicle import roll, reader as vehicle
+from ridesim.kinematics.linkage import Linkage, Poses, rotation_from_vector
 from ridesim.model import builder, statics
 from ridesim.kinematics.sdf import Corner, spin_axis_from_alignment
 from ridesim.templates import TEMPLATES
@@ -238,7 +238,7 @@ def test_motion_ratio_and_bar_lever_against_central_differences(sla, pos):
 
 
 def test_ift_design_matrix_matches_finite_differences(sla, cli):
-    from ridesim.design import design
+    from ridesim.design import sdf_study as design
 
     for pos in ("front", "rear"):
         axle = sla.axle(pos)
@@ -314,7 +314,7 @@ def test_quasi_static_toe_camber_match_the_kinematics(sla):
 
 
 def test_link_closure_in_the_cleat_run(sla):
-    from ridesim.ride import ride
+    from ridesim.ride import run as ride
 
     prep = ride.prepare(sla, ride.RunSpec(duration_s=1.2))
     sd = ride.execute(prep)
@@ -535,7 +535,7 @@ def test_sla_with_bars_on_an_fe_body(tmp_path):
     import fe_frame
     import tomli_w
 
-    from ridesim.ride import ride
+    from ridesim.ride import run as ride
 
     frame = fe_frame.Frame()
     frame.write_npz(tmp_path / "body.npz", 22)
@@ -553,7 +553,7 @@ def test_sla_with_bars_on_an_fe_body(tmp_path):
 def test_sla_takes_the_force_elements(sla, tmp_path, cli):
     """Bushings at both arms' pivots and the toe link, a bump stop: the SLA car builds,
     stands and rides the cleat (closure of the rigid joints within 0.05 mm)."""
-    from ridesim.ride import ride
+    from ridesim.ride import run as ride
 
     text = EXAMPLE.read_text() + """
 [axles.front.bump_stop]

@@ -31,8 +31,8 @@ import fe_frame  # noqa: E402
 
 from ridesim import cli  # noqa: E402
 from ridesim.model import flexbody, modal
-from ridesim.ride import ride
-from ridesim.vehicle import vehicle
+from ridesim.ride import run as ride
+from ridesim.vehicle import reader as vehicle
 from ridesim.model import builder, fe_modal  # noqa: E402
 
 N_FILE_MODES = 22  # 6 rigid + 16 elastic written to the files

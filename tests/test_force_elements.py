@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 
 from ridesim.model import compliance
-from ridesim.ride import ride
-from ridesim.vehicle import force_elements as fe, vehicle
+from ridesim.ride import run as ride
+from ridesim.vehicle import force_elements as fe, reader as vehicle
 from ridesim.model import builder, elements, statics
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "docs" / "examples" / "sedan_force_elements.toml"

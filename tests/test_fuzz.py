@@ -16,8 +16,8 @@ import pytest
 
 from cli_runner import run_subprocess
 from hostile import files_in, run_main
-from ridesim.ride import ride
-from ridesim.vehicle import vehicle
+from ridesim.ride import run as ride
+from ridesim.vehicle import reader as vehicle
 
 SEED = 11
 N_VEHICLE_FILES = 300

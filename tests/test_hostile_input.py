@@ -21,8 +21,8 @@ import pytest
 
 from cli_runner import run_subprocess
 from hostile import assert_refused, files_in, run_main
-from ridesim.ride import ride
-from ridesim.vehicle import vehicle
+from ridesim.ride import run as ride
+from ridesim.vehicle import reader as vehicle
 from ridesim.errors import UserError
 
 
@@ -198,7 +198,7 @@ def test_read_only_output_is_not_replaced(tmp_path):
 
 def test_a_late_failure_removes_every_staged_output(tmp_path, monkeypatch):
     """The run itself fails after the outputs were staged: none of them is left."""
-    from ridesim.reports import ride_report
+    from ridesim.reports import ride_figures as ride_report
 
     def broken(*a, **k):
         raise ride.RunError("a late failure")

@@ -21,12 +21,12 @@ import pytest
 from scipy.optimize import least_squares
 from scipy.spatial.transform import Rotation
 
-from ridesim.kinematics import kinematics
-from ridesim.kinematics.kinematics import AssemblyError, Linkage, Poses, rotation_from_vector
+from ridesim.kinematics import linkage as kinematics
+from ridesim.kinematics.linkage import AssemblyError, Linkage, Poses, rotation_from_vector
 from ridesim.design.performance import UndefinedIndexError, index_from_curves, performance_index, study_travel
 from ridesim.kinematics.sdf import Corner
 from ridesim.templates import Hardpoint, Joint, Template
-from ridesim.vehicle.vehicle import Targets
+from ridesim.vehicle.reader import Targets
 
 # The paper's Tables 5 and 6 (as cleaned in paper_data.md), typed in again here.
 FRONT = {

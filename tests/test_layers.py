@@ -7,7 +7,8 @@ SRC = Path(__file__).resolve().parents[1] / "src" / "ridesim"
 # Lowest first. "core" are the small shared modules at the top of the package.
 LAYERS = ["core", "templates", "kinematics", "seats", "vehicle", "design", "roads", "model", "ride", "studies",
           "linear", "rigs", "correlate", "reports", "api", "cli"]
-CORE = {"blas", "errors", "files", "inputs", "notes", "outputs", "interrupts", "mjlog", "progress"}
+CORE = {"blas", "errors", "files", "inputs", "notes", "outputs", "interrupts", "mjlog", "progress", "registry",
+        "schema"}
 # The one import up the layers, each with its reason: (module, imported module) -> why.
 EXCEPTIONS: dict[tuple[str, str], str] = {}
 
@@ -63,7 +64,83 @@ def test_imports_point_down_the_layers():
 def test_the_check_sees_an_upward_import(tmp_path):
     """The checker itself can fail: a model module importing a report is flagged."""
     (tmp_path / "model").mkdir()
-    (tmp_path / "model" / "x.py").write_text("def f():\n    from ridesim.reports import report\n")
+    (tmp_path / "model" / "x.py").write_text("def f():\n    from ridesim.reports import study_page\n")
     (tmp_path / "reports").mkdir()
-    (tmp_path / "reports" / "report.py").write_text("")
+    (tmp_path / "reports" / "study_page.py").write_text("")
     assert violations(tmp_path) == ["model/x.py:2 (model) imports ridesim.reports (reports)"]
+
+
+def module_graph(src: Path = SRC) -> dict[str, set[str]]:
+    """ridesim module -> the ridesim modules it imports (module- and function-level alike).
+    ``from ridesim.pkg import name`` counts as importing ``pkg.name`` where that is a module,
+    else ``pkg`` (its ``__init__``)."""
+    mods = {".".join(f.relative_to(src).with_suffix("").parts): f for f in src.rglob("*.py")}
+    mods = {(k[: -len(".__init__")] if k.endswith(".__init__") else k): f for k, f in mods.items()}
+    graph: dict[str, set[str]] = {m: set() for m in mods}
+    for m, f in mods.items():
+        for n in ast.walk(ast.parse(f.read_text())):
+            targets = []
+            if isinstance(n, ast.ImportFrom) and n.level == 0 and n.module and n.module.split(".")[0] == "ridesim":
+                base = ".".join(n.module.split(".")[1:])
+                for a in n.names:
+                    sub = f"{base}.{a.name}" if base else a.name
+                    targets.append(sub if sub in mods else base)
+            elif isinstance(n, ast.Import):
+                targets += [a.name[len("ridesim."):] for a in n.names if a.name.startswith("ridesim.")]
+            graph[m] |= {t for t in targets if t in mods and t != m}
+    return graph
+
+
+def circles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected groups of more than one module (Tarjan), each sorted."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    out: list[list[str]] = []
+
+    def visit(v: str) -> None:
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        for w in sorted(graph[v]):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            group = []
+            while True:
+                w = stack.pop()
+                group.append(w)
+                if w == v:
+                    break
+            if len(group) > 1:
+                out.append(sorted(group))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return sorted(out)
+
+
+def test_no_import_circle():
+    """No two modules import each other, directly or round a loop, inside a package or across."""
+    assert circles(module_graph()) == []
+
+
+def test_the_check_sees_a_circle_inside_a_package(tmp_path):
+    (tmp_path / "model").mkdir()
+    (tmp_path / "model" / "a.py").write_text("from ridesim.model import b\n")
+    (tmp_path / "model" / "b.py").write_text("def f():\n    from ridesim.model.c import x\n")
+    (tmp_path / "model" / "c.py").write_text("import ridesim.model.a\n")
+    (tmp_path / "model" / "d.py").write_text("from ridesim.model import a\n")
+    assert circles(module_graph(tmp_path)) == [["model.a", "model.b", "model.c"]]
+
+
+def test_no_module_is_named_like_its_package():
+    """ride/ride.py, design/design_matrix.py: a module's name does not repeat its package's."""
+    bad = [str(f.relative_to(SRC)) for f in SRC.rglob("*.py")
+           if f.parent != SRC and f.stem != "__init__"
+           and (f.stem == f.parent.name or f.stem.startswith(f.parent.name + "_")
+                or f.stem.endswith("_" + f.parent.name.rstrip("s")) or f.stem == f.parent.name.rstrip("s"))]
+    assert bad == []

@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 
 import iso_runs
-from ridesim.linear import linear, linear_response
+from ridesim.linear import model as linear, response as linear_response
 from ridesim.model import ring
-from ridesim.ride import ride
+from ridesim.ride import run as ride
 
 
 @pytest.fixture(scope="module")

@@ -23,10 +23,10 @@ import pytest
 import scipy.linalg
 
 from ridesim.model import modal
-from ridesim.ride import ride
-from ridesim.vehicle import vehicle
-from ridesim.model import builder, statics, vehicle_model
-from ridesim.seats import seat
+from ridesim.ride import run as ride
+from ridesim.vehicle import reader as vehicle
+from ridesim.model import builder, statics, compiled as vehicle_model
+from ridesim.seats import layout as seat
 
 REPO = Path(__file__).resolve().parents[1]
 G = 9.81

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from ridesim.reports import render
-from ridesim.ride.ride import RunSpec
+from ridesim.ride.run import RunSpec
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -171,7 +171,7 @@ def test_still_at_the_cleat_draws_the_cleat_and_the_overlay(builtin, tmp_path):
 
 def test_overlay_running_mean_ends_at_simulates_rmsi(builtin):
     from ridesim.reports import overlay
-    from ridesim.ride import ride
+    from ridesim.ride import run as ride
 
     res = ride.simulate(builtin, SHORT)
     tr = overlay.trace(res, "car", "road")
@@ -182,7 +182,7 @@ def test_overlay_running_mean_ends_at_simulates_rmsi(builtin):
 
 
 def test_render_runs_the_run_simulate_runs(builtin, tmp_path):
-    from ridesim.ride import ride
+    from ridesim.ride import run as ride
 
     times = render.frame_times(SHORT.duration_s, render.RenderSpec(fps=20), "mp4")
     sc = render.scene(builtin, SHORT, times, "car")
@@ -192,7 +192,7 @@ def test_render_runs_the_run_simulate_runs(builtin, tmp_path):
 
 def test_two_cars_share_one_clock(builtin, tmp_path):
     """Different time steps (rigid ring 0.8 ms, envelope 0.5 ms): each frame shows both at its time."""
-    from ridesim.vehicle import vehicle
+    from ridesim.vehicle import reader as vehicle
 
     other = vehicle.load(ROOT / "docs/examples/sla_sedan.toml")
     times = render.frame_times(0.3, render.RenderSpec(fps=30), "mp4")
@@ -264,7 +264,7 @@ def _with_mesh(exported_text, folder, mesh="body.stl", units=None):
 
 
 def test_user_mesh_is_the_shell_in_its_units(exported_text, tmp_path):
-    from ridesim.vehicle import vehicle
+    from ridesim.vehicle import reader as vehicle
 
     _box_stl(tmp_path / "body.stl", [4600.0, 1800.0, 1300.0], [3000.0, 0.0, 500.0])  # mm, vehicle frame
     v = vehicle.load(_with_mesh(exported_text, tmp_path))
@@ -336,7 +336,7 @@ def test_visual_units_key_checked(exported_text, tmp_path):
 
 def test_road_surface_follows_the_profile_and_keeps_its_edges():
     from ridesim.model import visuals
-    from ridesim.roads import roads
+    from ridesim.roads import profiles as roads
 
     for road in (roads.Pothole(depth=0.03, length=0.4, position=5.0), roads.BarCleat()):
         v, f, tex = visuals.road_surface(road, 10.0, -2.0, 12.0)
@@ -380,8 +380,8 @@ def test_renderer_processes_draw_the_frames_in_process_drawing_draws(builtin, tm
 def test_report_clip_is_design_and_axiom2_side_by_side(builtin, tmp_path):
     import types
 
-    from ridesim.reports import report
-    from ridesim.vehicle import vehicle
+    from ridesim.reports import study_page as report
+    from ridesim.vehicle import reader as vehicle
 
     other = vehicle.load(ROOT / "docs/examples/sla_sedan.toml")  # stands in for axiom 2
     st = types.SimpleNamespace(settings={"run": RunSpec(duration_s=0.4, settle_s=0.1).as_dict()}, vehicle=builtin,

@@ -24,8 +24,8 @@ import numpy as np
 import pytest
 import scipy.signal
 
-from ridesim.ride import ride
-from ridesim.roads import roads
+from ridesim.ride import run as ride
+from ridesim.roads import profiles as roads
 from ridesim.model import builder, quarter_car, statics
 
 G = 9.81
@@ -280,7 +280,7 @@ def cli_runs(cli, tmp_path_factory, rigid_builtin):
     """`ridesim simulate --json` twice with the defaults, once on a flat road, once with an
     absurd timestep (on the car with rigid joints: one with bushings runs no coarser than
     bushing_step.largest_scalable_step); two at a time, each in a fresh process and folder."""
-    from ridesim.vehicle import vehicle
+    from ridesim.vehicle import reader as vehicle
 
     rigid = tmp_path_factory.mktemp("rigid") / "rigid.toml"
     for path, text in vehicle.export_files(rigid_builtin, rigid):
@@ -437,7 +437,7 @@ def test_cleat_run_is_physically_plausible(default_run, builtin):
     # passes it on: every seat's z RMSI is the envelope car's times one factor (measured 0.887-0.899
     # on MuJoCo 4.2), below 1 (the .tir's elliptical cams envelope the bar into a lower input than the
     # circular ones, only partly given back by the ring's own dynamics; README, rigid ring against envelope)
-    from ridesim.linear import linear
+    from ridesim.linear import model as linear
 
     lin, _ = linear.simulate(builtin, dataclasses.replace(prep.spec, tyre="envelope", timestep_s=None))
     ratio = {p: rmsi[p] / v for p, v in lin.rmsi_means().items()}
@@ -475,7 +475,7 @@ def test_the_speed_servo_holds_the_fastest_run_it_accepts(builtin):
     assert prep.model.actuator_ctrlrange[speed, 1] >= top / 3.6
     assert abs(data.actuator_force[speed]) < 50.0, data.actuator_force[speed]
     # so the linearised car at 250 km/h has the body bounce of every other speed (clamped: +11 %)
-    from ridesim.linear import linear
+    from ridesim.linear import model as linear
 
     heave = {kph: next(m.hz for m in linear.modes(linear.prepare(builtin, ride.RunSpec(speed_kph=kph, tyre="envelope")))
                        if m.name == "heave") for kph in (40.0, top)}

@@ -12,8 +12,8 @@ import pytest
 from scipy.integrate import trapezoid
 
 from images import assert_drawn_png
-from ridesim.ride import ride, tyre_rig
-from ridesim.vehicle import tir, vehicle
+from ridesim.ride import run as ride, tyre_rig
+from ridesim.vehicle import tir, reader as vehicle
 from ridesim.model import ring, statics
 
 DATA = Path(str(resources.files("ridesim").joinpath("data")))

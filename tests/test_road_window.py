@@ -11,8 +11,8 @@ import pycrg
 import pytest
 
 import ridesim
-from ridesim.ride import ride
-from ridesim.roads import roads
+from ridesim.ride import run as ride
+from ridesim.roads import profiles as roads
 
 RADIUS, U_OBST, DU = 0.0508, 50.0, 0.002
 
@@ -87,7 +87,7 @@ def test_runspec_window_checks():
 
 
 def test_a_study_run_table_takes_the_window():
-    from ridesim.studies import study
+    from ridesim.studies import parameter_study as study
 
     assert study._base_run({"window_road_m": [49, 51]}, "[run]")["window_road_m"] == (49.0, 51.0)
     with pytest.raises(study.StudyError, match=r"\[run\]: window_s: found"):

@@ -10,7 +10,7 @@ import pytest
 
 from hostile import assert_refused, run_main
 from ridesim.seats.cushion import G, CushionSeat
-from ridesim.vehicle import vehicle
+from ridesim.vehicle import reader as vehicle
 
 SEAT = {"model": "cushion", "cushion_stiffness_n_per_mm": 80.0, "cushion_damping_ns_per_m": 500.0,
         "frame_mass_kg": 2.0, "occupant_mass_kg": 55.0, "occupant_rigid_fraction": 0.2, "occupant_hz": 5.0,
@@ -76,7 +76,7 @@ def test_seat_model_on_a_rigid_floor_matches_its_closed_form(f):
 
 def test_the_seat_is_static_at_zero_travel_and_the_car_keeps_its_mass(plain_text, seated):
     from ridesim.model import builder
-    from ridesim.ride import ride
+    from ridesim.ride import run as ride
 
     _, v = seated
     bare = vehicle.parse(plain_text)
@@ -124,7 +124,7 @@ def test_simulate_json_has_seat_and_the_sweep_outputs(seated, tmp_path):
         assert 0 < m["a_w_seat"]
     saved = np.load(tmp_path / "run.npz")
     assert saved["acc_seat_driver"].shape == saved["acc_driver"].shape
-    from ridesim.ride import ride
+    from ridesim.ride import run as ride
     from ridesim.studies import sweep
 
     outputs = sweep.outputs_of(ride.simulate(v, ride.RunSpec(duration_s=0.5)))
@@ -158,8 +158,8 @@ def test_bad_seat_tables_are_refused(plain_text, tmp_path, table, fragments):
 
 
 def test_linear_modes_name_the_seats(seated):
-    from ridesim.linear import linear
-    from ridesim.ride import ride
+    from ridesim.linear import model as linear
+    from ridesim.ride import run as ride
 
     _, v = seated
     modes = linear.modes(linear.prepare(v, ride.RunSpec(tyre="envelope", duration_s=0.5)))

@@ -8,10 +8,10 @@ import mujoco
 import numpy as np
 import pytest
 
-from ridesim.design import design_matrix
-from ridesim.linear import linear
+from ridesim.design import matrix as design_matrix
+from ridesim.linear import model as linear
 from ridesim.model import builder, statics
-from ridesim.ride import ride
+from ridesim.ride import run as ride
 
 TYRE = "envelope"
 

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from ridesim.model import builder
-from ridesim.ride import ride
+from ridesim.ride import run as ride
 
 RMSI_TOLERANCE = 0.01
 # The ring's longitudinal slip element is a first-order lag solved by implicit Euler, whose peak is

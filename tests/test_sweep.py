@@ -22,10 +22,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from ridesim.ride import ride
-from ridesim.roads import roads
-from ridesim.studies import ride_matrix, study, sweep
-from ridesim.design.design_matrix import axle_dps
+from ridesim.ride import run as ride
+from ridesim.roads import profiles as roads
+from ridesim.studies import ride_matrix, parameter_study as study, sweep
+from ridesim.design.matrix import axle_dps
 from ridesim.errors import UserError
 
 SHORT = {"duration_s": 0.6}
@@ -313,7 +313,7 @@ def test_grid_list_lhs_sobol_points(builtin):
 
 
 def test_points_become_tasks_with_the_right_vehicle_run_and_reference(builtin):
-    from ridesim.vehicle import vehicle
+    from ridesim.vehicle import reader as vehicle
 
     st = study.build(builtin, ["dp.front.lower_ball_joint.z=0,2", "run.speed_kph=40,60", "road.height_mm=10,12.5"],
                      ["rmsi_mean.vip"], "grid", run={"road": "bar:height_mm=10,length_mm=10", "duration_s": 1.0},

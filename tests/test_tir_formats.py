@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from ridesim.ride import tyre_rig
-from ridesim.vehicle import tir, vehicle, vertical
+from ridesim.vehicle import tir, reader as vehicle, vertical
 
 DATA = Path(str(resources.files("ridesim").joinpath("data")))
 

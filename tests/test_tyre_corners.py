@@ -8,7 +8,7 @@ import pytest
 
 from ridesim.model import builder, statics
 from ridesim.ride import tyre_rig
-from ridesim.vehicle import vehicle
+from ridesim.vehicle import reader as vehicle
 from ridesim.vehicle.rigid_ring import RingTyre
 
 

@@ -14,8 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
-from ridesim.vehicle import vehicle
-from ridesim.vehicle.vehicle import VehicleError
+from ridesim.vehicle import reader as vehicle
+from ridesim.vehicle.reader import VehicleError
 
 
 @dataclass(frozen=True)
@@ -207,7 +207,7 @@ def test_builtin_file_marks_the_assumptions(exported_text):
 
 def test_spring_free_length_gives_the_preload_and_round_trips(exported_text):
     """preload = rate x (free length - installed length between the spring points)."""
-    from ridesim.vehicle import vehicle as vmod
+    from ridesim.vehicle import reader as vmod
 
     text = exported_text.replace("rate_n_per_mm = 24.0", "rate_n_per_mm = 24.0\nfree_length_mm = 500.0", 1)
     v = vmod.parse(text, "t.toml")
@@ -227,7 +227,7 @@ def test_export_of_a_changed_vehicle_is_not_its_stale_source():
     """A vehicle changed after reading (any dataclass replace) exports what it now is."""
     import dataclasses
 
-    from ridesim.vehicle import vehicle as vmod
+    from ridesim.vehicle import reader as vmod
 
     v = vmod.load()
     assert vmod.export_text(v) == v.source  # unchanged: the commented source is kept

@@ -57,10 +57,10 @@ import bench_kinematics  # noqa: E402  (tools/ is not a package)
 import bench_ride  # noqa: E402
 
 from ridesim import __version__  # noqa: E402
-from ridesim.design import design_matrix
-from ridesim.ride import ride, road_input
+from ridesim.design import matrix as design_matrix
+from ridesim.ride import run as ride, road_input
 from ridesim.studies import ride_matrix, sweep
-from ridesim.vehicle import vehicle
+from ridesim.vehicle import reader as vehicle
 
 TARGET_WALL_S = 30.0
 TARGET_EFFICIENCY = 0.90
@@ -286,7 +286,7 @@ def startup_costs(workers: int) -> dict:
                       dashboard_address=None) as cluster, Client(cluster) as client:
         out["dask_local_cluster_start_s"] = time.perf_counter() - t0
         t1 = time.perf_counter()
-        client.gather(client.map(lambda i: __import__("ridesim.ride.ride").__name__, range(workers), pure=False))
+        client.gather(client.map(lambda i: __import__("ridesim.ride.run").__name__, range(workers), pure=False))
         out["dask_workers_import_ridesim_s"] = time.perf_counter() - t1
     return out
 
@@ -299,7 +299,7 @@ def _warm_cluster(workers: int):
 
     with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
                       dashboard_address=None) as cluster, Client(cluster) as client:
-        client.run(lambda: __import__("ridesim.studies.sweep") and __import__("ridesim.ride.ride") and None)
+        client.run(lambda: __import__("ridesim.studies.sweep") and __import__("ridesim.ride.run") and None)
         yield cluster.scheduler_address
 
 
@@ -362,7 +362,7 @@ def linear_breakdown(v, spec: dict) -> dict:
     """5. Where one perturbed car of the linear ride matrix spends its CPU (the steps of
     linear.run_task in order, its reference's equilibrium already known), median of 10 cars."""
     from ridesim import blas
-    from ridesim.linear import linear
+    from ridesim.linear import model as linear
     from ridesim.model import builder, statics
 
     clear_caches()
@@ -407,8 +407,8 @@ def bench_linear_matrix(v, workers: int, duration_s: float, log, wait_s: float =
     both (the linear ride matrix refuses the rigid ring: docs/linear.md): median wall times of ``repeats`` each, their
     ratio, the largest difference of each matrix's elements relative to its row's largest
     |element| and the A/B/C marks against the SDF matrix."""
-    from ridesim.design import design
-    from ridesim.linear import linear
+    from ridesim.design import sdf_study as design
+    from ridesim.linear import model as linear
     from ridesim.studies import design_ride
 
     spec = ride.RunSpec(duration_s=duration_s, tyre="envelope").as_dict()

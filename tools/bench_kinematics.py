@@ -32,8 +32,8 @@ import numpy as np
 import scipy
 from scipy.optimize import least_squares
 
-from ridesim.vehicle import vehicle
-from ridesim.kinematics.kinematics import Linkage, Poses, rotation_from_vector, skew
+from ridesim.vehicle import reader as vehicle
+from ridesim.kinematics.linkage import Linkage, Poses, rotation_from_vector, skew
 from ridesim.kinematics.sdf import Corner
 
 POINTS = 41

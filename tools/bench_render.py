@@ -22,8 +22,8 @@ import time
 from pathlib import Path
 
 from ridesim.reports import render
-from ridesim.ride.ride import RunSpec
-from ridesim.vehicle import vehicle
+from ridesim.ride.run import RunSpec
+from ridesim.vehicle import reader as vehicle
 
 
 def _cpu_s() -> float:

@@ -21,8 +21,8 @@ from pathlib import Path
 import mujoco
 
 from ridesim.model import ring
-from ridesim.ride import ride
-from ridesim.vehicle import vehicle
+from ridesim.ride import run as ride
+from ridesim.vehicle import reader as vehicle
 
 MODELS = ("rigid_ring", "envelope")
 EXAMPLE = Path(__file__).resolve().parents[1] / "docs" / "examples" / "sedan_force_elements.toml"

@@ -17,8 +17,8 @@ from pathlib import Path
 import numpy as np
 
 from ridesim.model import compliance
-from ridesim.ride import ride
-from ridesim.vehicle import vehicle
+from ridesim.ride import run as ride
+from ridesim.vehicle import reader as vehicle
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "docs" / "examples" / "sedan_force_elements.toml"
 

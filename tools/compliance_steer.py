@@ -13,7 +13,7 @@ import json
 from pathlib import Path
 
 from ridesim.model import compliance
-from ridesim.vehicle import vehicle
+from ridesim.vehicle import reader as vehicle
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "docs" / "examples" / "sedan_force_elements.toml"
 

@@ -28,8 +28,8 @@ sys.path.insert(0, str(REPO / "tests"))
 
 import fe_frame  # noqa: E402  (the tests' FE body)
 
-from ridesim.ride import ride  # noqa: E402
-from ridesim.vehicle import vehicle
+from ridesim.ride import run as ride  # noqa: E402
+from ridesim.vehicle import reader as vehicle
 from ridesim.files import atomic_path  # noqa: E402
 
 POSITIONS = ride.POSITIONS

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from ridesim.rigs import four_post, signals
-from ridesim.vehicle import vehicle
+from ridesim.vehicle import reader as vehicle
 
 POSITIONS = ("driver", "floor", "steering", "vip", "passenger")
 

@@ -17,10 +17,10 @@ import json
 
 import numpy as np
 
-from ridesim.linear import linear, linear_response
-from ridesim.ride import metrics, ride
-from ridesim.roads import roads
-from ridesim.vehicle import vehicle
+from ridesim.linear import model as linear, response as linear_response
+from ridesim.ride import metrics, run as ride
+from ridesim.roads import profiles as roads
+from ridesim.vehicle import reader as vehicle
 
 SPEED_KPH = 60.0
 DRIFT_WARN_M = 0.02  # beyond this lead on its road frames the nonlinear ring run is not the road's (docs/linear.md)

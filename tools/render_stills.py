@@ -9,8 +9,8 @@ import sys
 from pathlib import Path
 
 from ridesim.reports import render
-from ridesim.ride.ride import RunSpec
-from ridesim.vehicle import vehicle
+from ridesim.ride.run import RunSpec
+from ridesim.vehicle import reader as vehicle
 
 AT_S = 0.455  # front wheels on the cleat (leading edge 5 m ahead of them, 11.1 m/s)
 

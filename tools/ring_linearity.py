@@ -13,9 +13,9 @@ from __future__ import annotations
 import argparse
 import json
 
-from ridesim.linear import linear
-from ridesim.ride import ride
-from ridesim.vehicle import vehicle
+from ridesim.linear import model as linear
+from ridesim.ride import run as ride
+from ridesim.vehicle import reader as vehicle
 
 
 def compare(v, height_mm: float) -> dict:

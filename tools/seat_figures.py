@@ -13,8 +13,8 @@ import argparse
 
 import numpy as np
 
-from ridesim.ride import ride
-from ridesim.vehicle import vehicle
+from ridesim.ride import run as ride
+from ridesim.vehicle import reader as vehicle
 
 
 def main():

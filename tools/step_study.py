@@ -20,8 +20,8 @@ import mujoco
 import numpy as np
 
 from ridesim.errors import UserError
-from ridesim.ride import ride
-from ridesim.vehicle import vehicle
+from ridesim.ride import run as ride
+from ridesim.vehicle import reader as vehicle
 
 DEFAULT_STEPS_MS = (0.1, 0.2, 0.25, 0.3, 0.4, 0.5, 0.8, 1.0, 1.2, 1.6, 2.0)
 TOLERANCE = 0.01  # the accuracy a default step must keep against a 4x finer step

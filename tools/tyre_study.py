@@ -11,8 +11,8 @@ import json
 import time
 from pathlib import Path
 
-from ridesim.ride import ride, tyre_rig
-from ridesim.vehicle import vehicle
+from ridesim.ride import run as ride, tyre_rig
+from ridesim.vehicle import reader as vehicle
 
 
 def main() -> None:

@@ -25,7 +25,7 @@ Design
 Errors in what you pass raise UserError (a ValueError) with a message naming the file,
 key or argument. Units are in the names (mm, kph, s); conventions: docs/conventions.md.
 (The verbs in kinematic_curves, compute_design_matrix and run_sweep keep these names apart
-from the package ridesim.kinematics and the modules ridesim.design.design_matrix and ridesim.studies.sweep.)
+from the package ridesim.kinematics and the modules ridesim.design.matrix and ridesim.studies.sweep.)
 """
 from typing import TYPE_CHECKING
 

@@ -1,6 +1,6 @@
 """The public Python API: what the ``ridesim`` command does, as functions returning data.
 
-Every function takes ``vehicle`` as a :class:`~ridesim.vehicle.vehicle.Vehicle`, a vehicle-file
+Every function takes ``vehicle`` as a :class:`~ridesim.vehicle.reader.Vehicle`, a vehicle-file
 path, or ``None`` for the built-in paper sedan. Units are in the names (``_mm``, ``_kph``,
 ``_s``); arrays are numpy, tables pandas. Mistakes in what you pass raise
 :class:`ridesim.UserError` (a ValueError) with the message the CLI would print.
@@ -21,11 +21,11 @@ import numpy as np
 if TYPE_CHECKING:  # pragma: no cover
     import pandas
 
-    from ridesim.design.design_matrix import DesignMatrix
-    from ridesim.ride.ride import RunResult
-    from ridesim.roads.roads import Road
-    from ridesim.studies.study import Outcome
-    from ridesim.vehicle.vehicle import Vehicle
+    from ridesim.design.matrix import DesignMatrix
+    from ridesim.ride.run import RunResult
+    from ridesim.roads.profiles import Road
+    from ridesim.studies.parameter_study import Outcome
+    from ridesim.vehicle.reader import Vehicle
 
 #: The five seat/floor/steering positions of a ride run (docs/conventions.md names).
 POSITIONS = ("driver", "floor", "steering", "vip", "passenger")
@@ -35,13 +35,13 @@ _AXES = {"x": 0, "y": 1, "z": 2}
 # --- vehicles ----------------------------------------------------------------------------
 def load_vehicle(path: str | Path | None = None) -> "Vehicle":
     """Read and validate a vehicle file (TOML); ``None`` gives the built-in paper sedan."""
-    from ridesim.vehicle import vehicle
+    from ridesim.vehicle import reader as vehicle
 
     return vehicle.load(path)
 
 
 def _vehicle(vehicle) -> "Vehicle":
-    from ridesim.vehicle.vehicle import Vehicle
+    from ridesim.vehicle.reader import Vehicle
 
     return vehicle if isinstance(vehicle, Vehicle) else load_vehicle(vehicle)
 
@@ -54,7 +54,7 @@ def export_vehicle(path: str | Path, vehicle=None) -> Path:
     """
     from ridesim import files
     from ridesim.outputs import OutputPlan
-    from ridesim.vehicle.vehicle import export_files
+    from ridesim.vehicle.reader import export_files
 
     with OutputPlan() as plan:
         for dst, text in export_files(_vehicle(vehicle), path):  # .tir files it names beside it, then the file
@@ -96,7 +96,7 @@ def kinematic_curves(vehicle=None, axle: str = "front", travel_mm=(-80.0, 80.0, 
     """
     from ridesim.vehicle import force_elements
     from ridesim.errors import UserError
-    from ridesim.reports.kinematics_report import COLUMNS, _col
+    from ridesim.reports.kinematics_figures import COLUMNS, _col
 
     v = _vehicle(vehicle)
     if axle not in ("front", "rear"):
@@ -141,7 +141,7 @@ class Run:
     (docs/conventions.md): ``t`` (s), ``acc_<position>`` (N x 3, m/s^2, chassis axes, gravity
     removed), ``window`` (s), and per corner (fl, fr, rl, rr) what the model records
     (``acc_wheel_<c>``, ``tyre_load_<c>``, ``stroke_<c>`` ...). ``result`` is the
-    :class:`~ridesim.ride.ride.RunResult` when the run was made here (None when loaded from a file).
+    :class:`~ridesim.ride.run.RunResult` when the run was made here (None when loaded from a file).
     """
 
     def __init__(self, arrays: dict[str, np.ndarray], result: "RunResult | None" = None):
@@ -226,12 +226,12 @@ def _saved_arrays(result: "RunResult") -> dict[str, np.ndarray]:
 
 
 def run_spec(road="bar", speed_kph: float = 40.0, duration_s: float = 3.0, **options):
-    """A :class:`~ridesim.ride.ride.RunSpec`; ``road``: a spec string, a table (dict) or a road .toml file.
+    """A :class:`~ridesim.ride.run.RunSpec`; ``road``: a spec string, a table (dict) or a road .toml file.
 
     ``options``: the other RunSpec fields (settle_s, tyre, timestep_s, ...).
     """
-    from ridesim.roads import roads
-    from ridesim.ride.ride import RunSpec
+    from ridesim.roads import profiles as roads
+    from ridesim.ride.run import RunSpec
 
     if isinstance(road, (str, Path)) and str(road).endswith(".toml"):
         road = roads.load_road_file(road)
@@ -247,10 +247,10 @@ def simulate(vehicle=None, road="bar", speed_kph: float = 40.0, duration_s: floa
 
     ``road``: ``"bar"``, ``"bar:height_mm=10,length_mm=10"``, ``"iso8608:class=C,seed=1"``,
     ``"crg:path=road.crg"``, a dict ``{"kind": "bar", ...}`` or a road .toml file;
-    ``options``: settle_s, tyre, timestep_s (see :class:`~ridesim.ride.ride.RunSpec`);
+    ``options``: settle_s, tyre, timestep_s (see :class:`~ridesim.ride.run.RunSpec`);
     ``spec``: a ready :func:`run_spec` instead of road, speed, duration and options.
     """
-    from ridesim.ride import ride
+    from ridesim.ride import run as ride
 
     spec = spec if spec is not None else run_spec(road, speed_kph, duration_s, **options)
     result = ride.simulate(_vehicle(vehicle), spec)
@@ -276,7 +276,7 @@ def load_run(path: str | Path) -> Run:
 # --- roads -------------------------------------------------------------------------------
 def road(spec) -> "Road":
     """A road profile from a spec string, a table or a road .toml file; ``.height(x_m, 'left')`` in m."""
-    from ridesim.roads import roads
+    from ridesim.roads import profiles as roads
 
     if isinstance(spec, (str, Path)) and str(spec).endswith(".toml"):
         spec = roads.load_road_file(spec)
@@ -293,7 +293,7 @@ def export_road(spec, path: str | Path, vehicle=None, du_mm: float | None = None
     """
     from ridesim import files
     from ridesim.roads import crg
-    from ridesim.vehicle.vehicle import si
+    from ridesim.vehicle.reader import si
 
     files.check_writable(path)
     rd = road(spec)
@@ -319,7 +319,7 @@ def compute_design_matrix(vehicle=None, kind: str = "sdf", axle: str = "front", 
     ``store``: a result folder (finished runs are reused). ``progress``: a bar on a terminal.
     The result has ``frs``, ``dps``, ``matrix`` (numpy) and ``to_dataframe()``.
     """
-    from ridesim.design import design
+    from ridesim.design import sdf_study as design
     from ridesim.studies import design_ride, sweep
     from ridesim.errors import UserError
 
@@ -346,7 +346,7 @@ def compute_design_matrix(vehicle=None, kind: str = "sdf", axle: str = "front", 
 @dataclass
 class Sweep:
     """A finished sweep: ``table`` (pandas, one row per point: inputs, outputs, status, error,
-    wall_s, key) and the :class:`~ridesim.studies.study.Outcome` behind it."""
+    wall_s, key) and the :class:`~ridesim.studies.parameter_study.Outcome` behind it."""
 
     outcome: "Outcome"
     table: "pandas.DataFrame"
@@ -357,7 +357,7 @@ class Sweep:
 
     def sensitivities(self) -> dict[str, dict[str, float | None]]:
         """Linear effect of each parameter over its range on each output (the tornado chart's numbers)."""
-        from ridesim.studies import study
+        from ridesim.studies import parameter_study as study
 
         return study.sensitivities(self.outcome)
 
@@ -375,7 +375,7 @@ def run_sweep(study: str | Path | None = None, *, vehicle=None, params=(), outpu
     """
     import pandas as pd
 
-    from ridesim.studies import study as study_mod
+    from ridesim.studies import parameter_study as study_mod
     from ridesim.studies import sweep as sweep_mod
     from ridesim.errors import UserError
 

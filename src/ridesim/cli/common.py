@@ -16,7 +16,7 @@ TYRE_CHOICES = ("rigid_ring", "envelope", "point")  # vehicle.TYRE_MODELS (not i
 
 
 def _vehicle(args):
-    from ridesim.vehicle import vehicle
+    from ridesim.vehicle import reader as vehicle
     from ridesim.model import fe_modal
 
     v = vehicle.load(args.vehicle)

@@ -33,7 +33,7 @@ def cmd_correlate(args) -> int:
 def _measured(args, png, folder) -> dict:
     import ridesim
     from ridesim.correlate import channels, formats, runs
-    from ridesim.reports import correlation_report
+    from ridesim.reports import correlation_figures as correlation_report
 
     mapping = channels.read_mapping(args.map) if args.map else None
     selected = channels.select(formats.read_measured(args.measured), args.measured, mapping, args.map or "")
@@ -63,7 +63,7 @@ def _measured(args, png, folder) -> dict:
 def _modes(args, png, folder) -> dict:
     from ridesim.correlate import modes
     from ridesim.model import modal
-    from ridesim.reports import correlation_report
+    from ridesim.reports import correlation_figures as correlation_report
 
     path = args.modes
     suffix = Path(path).suffix.lower()

@@ -8,9 +8,9 @@ from ridesim.outputs import OutputPlan
 
 def cmd_design(args) -> int:
     from ridesim import files
-    from ridesim.design import design
-    from ridesim.reports import design_report
-    from ridesim.vehicle import vehicle
+    from ridesim.design import sdf_study as design
+    from ridesim.reports import design_tables as design_report
+    from ridesim.vehicle import reader as vehicle
 
     v = _vehicle(args)
     if args.max_iter < 1:

@@ -13,8 +13,8 @@ from ridesim.outputs import OutputPlan
 def cmd_design_matrix(args) -> int:
     import ridesim
     from ridesim import files
-    from ridesim.design import design
-    from ridesim.reports import design_report
+    from ridesim.design import sdf_study as design
+    from ridesim.reports import design_tables as design_report
 
     _only_for_kind(args)
     if args.kind == "ride":
@@ -74,11 +74,11 @@ def _only_for_kind(args) -> None:
 def _cmd_ride_matrix(args) -> int:
     """`design-matrix --kind ride`: Eq. 11 from perturbed ride runs (design_ride)."""
     from ridesim import files
-    from ridesim.reports import design_report
-    from ridesim.roads import roads
+    from ridesim.reports import design_tables as design_report
+    from ridesim.roads import profiles as roads
     from ridesim.studies import design_ride, sweep
     from ridesim.design.axiomatic import classify, dominant_dps, matrix_type
-    from ridesim.ride.ride import RunSpec
+    from ridesim.ride.run import RunSpec
 
     v = _vehicle(args)
     step = design_ride.DEFAULT_STEP_MM if args.step is None else args.step
@@ -93,7 +93,7 @@ def _cmd_ride_matrix(args) -> int:
     with OutputPlan() as plan:
         csv, png = plan.file(args.output, "-o"), plan.figure(args.plot, "--plot")
         if args.method == "linear":
-            from ridesim.linear import linear
+            from ridesim.linear import model as linear
 
             if (args.direction or "z") != "z":
                 raise UserError("--direction x|both: the linear ride matrix gives the z direction only")

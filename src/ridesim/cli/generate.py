@@ -6,7 +6,7 @@ from ridesim.outputs import OutputPlan
 
 
 def cmd_generate(args) -> int:
-    from ridesim.model import vehicle_model
+    from ridesim.model import compiled as vehicle_model
 
     v = _vehicle(args)
     with OutputPlan() as plan:

@@ -7,7 +7,7 @@ from ridesim.outputs import OutputPlan
 
 def cmd_kinematics(args) -> int:
     import ridesim
-    from ridesim.reports import kinematics_report
+    from ridesim.reports import kinematics_figures as kinematics_report
 
     v = _vehicle(args)
     travel = _travel(args.travel)

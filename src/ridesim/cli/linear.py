@@ -12,10 +12,10 @@ from ridesim.outputs import OutputPlan
 
 def cmd_linear(args) -> int:
     """`ridesim linear`: modes, transmissibility and the ISO 8608 response of the linearised car."""
-    from ridesim.linear import linear, linear_response
-    from ridesim.reports import linear_report
-    from ridesim.ride import ride
-    from ridesim.roads import roads
+    from ridesim.linear import model as linear, response as linear_response
+    from ridesim.reports import linear_figures as linear_report
+    from ridesim.ride import run as ride
+    from ridesim.roads import profiles as roads
 
     v = _vehicle(args)
     road = None

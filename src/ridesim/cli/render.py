@@ -14,7 +14,7 @@ def cmd_render(args) -> int:
 
     from ridesim.model import visuals
     from ridesim.reports import render
-    from ridesim.vehicle import vehicle
+    from ridesim.vehicle import reader as vehicle
 
     v = _vehicle(args)
     other = vehicle.load(args.compare) if args.compare else None

@@ -9,9 +9,9 @@ def cmd_report(args) -> int:
     from dataclasses import replace
 
     from ridesim import files
-    from ridesim.reports import report
+    from ridesim.reports import study_page as report
     from ridesim.studies import sweep
-    from ridesim.ride.ride import RunSpec
+    from ridesim.ride.run import RunSpec
 
     v = _vehicle(args)
     kw = dict(ride_threshold=args.ride_threshold, sdf_threshold=args.sdf_threshold, limit_mm=args.limit_mm,

@@ -10,7 +10,7 @@ from ridesim.outputs import OutputPlan
 
 def cmd_simulate(args) -> int:
     import ridesim
-    from ridesim.reports import ride_report
+    from ridesim.reports import ride_figures as ride_report
 
     v = _vehicle(args)
     spec = _run_spec(args)
@@ -23,7 +23,7 @@ def cmd_simulate(args) -> int:
               f"({tyres} tyre, dt {spec.resolved(spec.vehicle(v)).timestep_s * 1e3:g} ms)", file=sys.stderr)
         validity = None
         if args.method == "linear":
-            from ridesim.linear import linear
+            from ridesim.linear import model as linear
 
             result, validity = linear.simulate(v, spec)
             linear.warn(validity)

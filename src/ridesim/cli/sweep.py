@@ -10,8 +10,8 @@ from ridesim.outputs import OutputPlan
 
 
 def cmd_sweep(args) -> int:
-    from ridesim.reports import study_report
-    from ridesim.studies import study, sweep
+    from ridesim.reports import sweep_figures as study_report
+    from ridesim.studies import parameter_study as study, sweep
 
     executor, workers = args.executor, args.workers
     if args.scheduler or args.dask_local is not None:

@@ -9,7 +9,7 @@ from ridesim.outputs import OutputPlan
 def cmd_vehicle(args) -> int:
     import ridesim
     from ridesim import files
-    from ridesim.vehicle import vehicle
+    from ridesim.vehicle import reader as vehicle
 
     if args.action == "export":
         v = ridesim.load_vehicle(args.vehicle)

@@ -18,7 +18,7 @@ import numpy as np
 
 from ridesim import inputs
 from ridesim.errors import UserError
-from ridesim.ride.ride import POSITIONS
+from ridesim.ride.run import POSITIONS
 
 AXES = "xyz"
 G = 9.80665  # m/s^2 per g (standard gravity)

@@ -1,6 +1,6 @@
 """Axiomatic-design reading of a design matrix: classification, type, grouping, ordering.
 
-Works on any :class:`ridesim.design.design_matrix.DesignMatrix` (SDF now, ride later): nothing here
+Works on any :class:`ridesim.design.matrix.DesignMatrix` (SDF now, ride later): nothing here
 knows what the FRs are.
 
 Classification (the paper's Tables 8, 9, 15, 16): each element relative to its row maximum
@@ -34,7 +34,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ridesim.design.design_matrix import DesignMatrix
+from ridesim.design.matrix import DesignMatrix
 from ridesim.errors import UserError
 
 STRONG = 0.5

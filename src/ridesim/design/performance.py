@@ -9,7 +9,7 @@ import numpy as np
 from scipy.integrate import trapezoid
 
 from ridesim.errors import UserError
-from ridesim.vehicle.vehicle import Axle
+from ridesim.vehicle.reader import Axle
 
 DEFAULT_POINTS = 41
 

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ridesim.kinematics.kinematics import Linkage, Poses
+from ridesim.kinematics.linkage import Linkage, Poses
 
 SDF_NAMES = ("toe", "camber", "wheelbase_change", "kingpin_offset", "caster")
 SDF_UNITS = {"toe": "deg", "camber": "deg", "wheelbase_change": "mm", "kingpin_offset": "mm", "caster": "deg"}

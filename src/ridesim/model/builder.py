@@ -35,9 +35,9 @@ import numpy as np
 
 from ridesim.errors import UserError
 from ridesim.model import elements, fe_modal, flexbody, meshes, ring
-from ridesim.seats import seat
+from ridesim.seats import layout as seat
 from ridesim.vehicle import bounds
-from ridesim.vehicle.vehicle import Axle, Vehicle, si, si_rate, to_mm
+from ridesim.vehicle.reader import Axle, Vehicle, si, si_rate, to_mm
 
 CORNERS = (("fl", "front", -1.0), ("fr", "front", 1.0), ("rl", "rear", -1.0), ("rr", "rear", 1.0))
 TIMESTEP_S = 0.0005
@@ -228,7 +228,7 @@ class _Builder:
 
     def _road_features(self):
         """Visual blocks for discrete road features (the physics reads the profile, not these)."""
-        from ridesim.roads import roads
+        from ridesim.roads import profiles as roads
 
         r = self.road
         pos, quat = chassis_pose(self.v)

@@ -15,7 +15,7 @@ import mujoco
 import numpy as np
 
 from ridesim.model import builder, quarter_car, statics
-from ridesim.vehicle.vehicle import Vehicle, si
+from ridesim.vehicle.reader import Vehicle, si
 
 BAND_HZ = (20.0, 60.0)
 

@@ -27,7 +27,7 @@ import mujoco
 import numpy as np
 
 from ridesim.vehicle import force_elements as fe
-from ridesim.vehicle.vehicle import MM, Axle
+from ridesim.vehicle.reader import MM, Axle
 
 FORCE_LIMIT_N = 1e10  # the clamp's open side
 NO_GAIN = 1e-12  # N per unit ctrl (the control of these actuators is always 0)

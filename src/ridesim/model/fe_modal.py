@@ -37,7 +37,7 @@ import numpy as np
 
 from ridesim.model import fe_body
 from ridesim.model.fe_body import FEError
-from ridesim.vehicle.vehicle import SENSOR_NAMES, Vehicle, si
+from ridesim.vehicle.reader import SENSOR_NAMES, Vehicle, si
 
 NODE_MASS_KG = 0.01  # each node body (its share is taken from the core; ~1e-5 of a modal mass)
 MODE_BODY_KG = 1.0  # each modal DOF p_i (T^T M_r T = I: unit mass in its own coordinate)

@@ -15,7 +15,7 @@ import scipy.linalg
 
 from ridesim.errors import UserError
 from ridesim.files import atomic_path
-from ridesim.vehicle.vehicle import Vehicle, to_mm
+from ridesim.vehicle.reader import Vehicle, to_mm
 
 
 def arrays(vehicle: Vehicle) -> dict[str, np.ndarray]:

@@ -6,7 +6,7 @@ from functools import lru_cache
 import numpy as np
 import trimesh
 
-from ridesim.vehicle.vehicle import si
+from ridesim.vehicle.reader import si
 
 
 def _stl(mesh: trimesh.Trimesh) -> bytes:

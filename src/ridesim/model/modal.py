@@ -16,7 +16,7 @@ import numpy as np
 import scipy.linalg
 
 from ridesim.model import builder, flexbody
-from ridesim.vehicle.vehicle import Vehicle
+from ridesim.vehicle.reader import Vehicle
 
 FD_STEP_M = 1e-6
 

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import mujoco
 
 from ridesim.model import builder, statics
-from ridesim.vehicle.vehicle import Vehicle, si
+from ridesim.vehicle.reader import Vehicle, si
 
 MOUNT_MASS_KG = 0.1  # welded to the chassis (part of the sprung mass)
 

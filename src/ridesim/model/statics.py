@@ -18,10 +18,10 @@ import mujoco
 import numpy as np
 
 from ridesim.errors import UserError
-from ridesim.kinematics.kinematics import AssemblyError
+from ridesim.kinematics.linkage import AssemblyError
 from ridesim.model import builder, bushing_step, elements
 from ridesim.design.performance import study_travel
-from ridesim.vehicle.vehicle import Vehicle, si, si_rate, to_mm
+from ridesim.vehicle.reader import Vehicle, si, si_rate, to_mm
 
 STROKE_TOL_MM = 1e-6  # every auto-preloaded wheel this close to zero stroke
 STATIC_ACC_TOL = 1e-6  # m/s^2 (rad/s^2): the largest |qacc| of a static state (rounding leaves ~1e-9)

@@ -24,8 +24,8 @@ import mujoco
 import numpy as np
 
 from ridesim.errors import UserError
-from ridesim.seats import seat
-from ridesim.vehicle.vehicle import si
+from ridesim.seats import layout as seat
+from ridesim.vehicle.reader import si
 
 PAINT_RGBA = (0.16, 0.33, 0.62, 0.72)  # see-through paint: the suspension shows through the shell
 GLASS_RGBA = (0.35, 0.42, 0.50, 0.5)

@@ -37,7 +37,7 @@ import numpy as np
 from ridesim.errors import UserError
 from ridesim.files import atomic_path
 from ridesim.reports import overlay
-from ridesim.vehicle.vehicle import si
+from ridesim.vehicle.reader import si
 
 BACKENDS = ("egl", "osmesa")
 CAMERAS = ("side", "three_quarter")
@@ -322,8 +322,8 @@ def scene(vehicle, run_spec, times: np.ndarray, label: str, exaggerate: float = 
     """Run ``run_spec`` on ``vehicle`` exactly as ``simulate`` does (the same model, rollout and
     post-processing) keeping the states at ``times``, and build its render model."""
     from ridesim.model import builder, visuals
-    from ridesim.ride import ride
-    from ridesim.roads import roads
+    from ridesim.ride import run as ride
+    from ridesim.roads import profiles as roads
 
     prep = ride.prepare(vehicle, run_spec)
     dt, n = prep.spec.timestep_s, prep.nstep

@@ -19,9 +19,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ridesim.ride import tyre
-from ridesim.roads import roads
+from ridesim.roads import profiles as roads
 from ridesim.roads.crg import CrgRoad
-from ridesim.vehicle.vehicle import Vehicle, si
+from ridesim.vehicle.reader import Vehicle, si
 
 ROAD_DX_M = 0.0025  # sampling of the road before enveloping
 CORNER_TRACKS = {"fl": ("front", "left"), "fr": ("front", "right"), "rl": ("rear", "left"), "rr": ("rear", "right")}

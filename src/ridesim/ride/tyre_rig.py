@@ -18,10 +18,10 @@ from ridesim.errors import UserError
 from ridesim.files import atomic_path
 from ridesim.model import builder, ring, statics
 from ridesim.ride import tyre
-from ridesim.roads import roads
+from ridesim.roads import profiles as roads
 from ridesim.vehicle import bounds
 from ridesim.vehicle.rigid_ring import RingTyre
-from ridesim.vehicle.vehicle import Vehicle
+from ridesim.vehicle.reader import Vehicle
 
 TIMESTEP_S = builder.TIMESTEP_S
 SERVO_N_PER_MPS = 2e5

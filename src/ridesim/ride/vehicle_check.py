@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ridesim.errors import UserError
-from ridesim.vehicle.vehicle import Vehicle
+from ridesim.vehicle.reader import Vehicle
 
 DEFAULT_TRAVEL_MM = (-80.0, 80.0, 41)  # kinematics' default --travel
 
@@ -32,8 +32,8 @@ def check(v: Vehicle, ride_test: bool = True) -> CheckReport:
     import mujoco
 
     from ridesim.model import modal
-    from ridesim.ride import ride
-    from ridesim.model import vehicle_model
+    from ridesim.ride import run as ride
+    from ridesim.model import compiled as vehicle_model
     from ridesim.design.performance import performance_index
 
     t0 = time.perf_counter()

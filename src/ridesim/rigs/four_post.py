@@ -45,11 +45,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ridesim.model import builder
-from ridesim.ride import ride
+from ridesim.ride import run as ride
 from ridesim.ride.road_input import RoadInput
 from ridesim.rigs import signals
 from ridesim.rigs.signals import CORNERS, SignalError
-from ridesim.vehicle.vehicle import Vehicle
+from ridesim.vehicle.reader import Vehicle
 
 STEPS_PER_PERIOD = 20  # the highest frequency a step dt resolves: 1 / (20 dt)
 SEGMENT_PERIODS = 4.0  # a Welch segment holds this many periods of the lowest frequency, at most half the run
@@ -69,7 +69,7 @@ class RigSpec(ride.RunSpec):
 
     def road_input(self, vehicle: Vehicle, t: np.ndarray) -> RoadInput:
         """Each corner's post height (m), its rate (m/s) and zero slope at the step times t (s)."""
-        from ridesim.linear.linear import Flat
+        from ridesim.linear.model import Flat
 
         s = self.signal
         height = {c: np.interp(t, s.t, s.height[c]) for c in CORNERS}
@@ -232,7 +232,7 @@ def post_gains(lm, f: np.ndarray, phase: str) -> np.ndarray:
 def linear_responses(prep: ride.PreparedRun, f: np.ndarray, phase: str) -> dict[str, np.ndarray]:
     """Complex response per m of reference drive of the linear model at rest: accelerations
     <position>_<x|z> (m/s^2) and tyre_load_<c> (N)."""
-    from ridesim.linear import linear, linear_response
+    from ridesim.linear import model as linear, response as linear_response
 
     lm = linear.linearise(prep)
     names, h = linear_response.frequency_response(lm, f)

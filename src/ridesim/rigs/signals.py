@@ -65,7 +65,7 @@ class PostSignal:
 
 def parse(spec: str) -> tuple[str, dict]:
     """``--signal`` text -> (kind, {key: text}); SignalError names what was expected."""
-    from ridesim.roads import roads
+    from ridesim.roads import profiles as roads
 
     try:
         kind, values = roads._parse_spec_string(spec)

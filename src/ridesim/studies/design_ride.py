@@ -19,7 +19,7 @@ the ride FRs (toe/driver, camber/floor, ...); :class:`CombinedMarks` gives both 
 marks (that layout) and one mark per DP over all FRs. The DPs marked A overall are the ones
 *decoupled from the SDFs*: the only ones axiom 2 may move.
 
-Axiom 1 = the SDF sequential design of each axle (:func:`ridesim.design.design.sdf_study`).
+Axiom 1 = the SDF sequential design of each axle (:func:`ridesim.design.sdf_study.sdf_study`).
 Axiom 2 = from axiom 1, move only the A DPs (move limits, default +-20 mm from the original
 design) to lower the objective (default: the mean over the five positions of the mean RMSI;
 or one position). A few projected-gradient steps: the ride matrix over the A DPs at the
@@ -54,14 +54,14 @@ import numpy as np
 
 from ridesim.studies import ride_matrix as rmx
 from ridesim.studies import sweep
-from ridesim.design.design_matrix import DP, DesignMatrix, axle_dps, fr_labels, moved_hardpoints
-from ridesim.design.design_sequential import DEFAULT_LIMIT_MM
+from ridesim.design.matrix import DP, DesignMatrix, axle_dps, fr_labels, moved_hardpoints
+from ridesim.design.sequential import DEFAULT_LIMIT_MM
 from ridesim.errors import UserError
 from ridesim.inputs import shorten
-from ridesim.kinematics.kinematics import AssemblyError
+from ridesim.kinematics.linkage import AssemblyError
 from ridesim.design.performance import performance_index
-from ridesim.ride.ride import POSITIONS
-from ridesim.vehicle.vehicle import Vehicle
+from ridesim.ride.run import POSITIONS
+from ridesim.vehicle.reader import Vehicle
 
 RIDE_FRS = fr_labels(POSITIONS)
 DEFAULT_STEP_MM = rmx.DEFAULT_STEP_MM  # 1 mm
@@ -596,7 +596,7 @@ def ride_study(vehicle: Vehicle, spec=None, step_mm: float = DEFAULT_STEP_MM, dp
                limit_mm: float = DEFAULT_LIMIT_MM, sdf_tol: float = SDF_TOLERANCE, objective: str = "mean",
                max_iter: int = AXIOM2_ITER, groups: str = "default", progress: bool = True) -> RideStudy:
     """Axiom 1 (SDF studies), ride matrices, marks, axiom 2, Fig. 9 runs."""
-    from ridesim.design import design
+    from ridesim.design import sdf_study as design
 
     objective_weights(objective)  # fail early on a bad name
     t0 = time.perf_counter()

@@ -22,10 +22,10 @@ from typing import Callable, NamedTuple
 import numpy as np
 
 from ridesim.studies import sweep
-from ridesim.design.design_matrix import DP, DesignMatrix, axle_dps, fr_labels, moved_hardpoints
+from ridesim.design.matrix import DP, DesignMatrix, axle_dps, fr_labels, moved_hardpoints
 from ridesim.errors import UserError
 from ridesim.model.builder import SENSOR_POSITIONS
-from ridesim.vehicle.vehicle import Vehicle
+from ridesim.vehicle.reader import Vehicle
 
 DEFAULT_STEP_MM = 1.0
 UNITS = "m/s^2/mm"
@@ -51,7 +51,7 @@ class RidePlan(NamedTuple):
 
 def run_dict(spec) -> dict:
     """RunSpec fields of a spec given as None (the default), a dict or a RunSpec."""
-    from ridesim.ride.ride import RunSpec
+    from ridesim.ride.run import RunSpec
 
     if spec is None:
         spec = RunSpec()

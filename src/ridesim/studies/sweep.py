@@ -39,8 +39,8 @@ import numpy as np
 from ridesim import __version__, blas, inputs, interrupts
 from ridesim.errors import UserError
 from ridesim.files import WriteError, write_text
-from ridesim.roads import roads
-from ridesim.vehicle.vehicle import to_mm
+from ridesim.roads import profiles as roads
+from ridesim.vehicle.reader import to_mm
 
 EXECUTORS = ("serial", "threads", "processes", "dask")
 MAX_ENTRY_BYTES = 1 << 20  # a store entry larger than this is not ours: run it again
@@ -151,7 +151,7 @@ _PARSED_LOCK = threading.Lock()
 
 def _vehicles(task: Task):
     """(vehicle, reference or None) of a task; a reference is parsed once per process."""
-    from ridesim.vehicle import vehicle
+    from ridesim.vehicle import reader as vehicle
 
     v = vehicle.parse(task.vehicle_toml, "<sweep vehicle>")
     if not task.reference_toml:
@@ -170,7 +170,7 @@ def _vehicles(task: Task):
 
 def run_task(task: Task) -> dict:
     """Do one task; never raises for a bad design (the error is returned in the row)."""
-    from ridesim.ride import ride
+    from ridesim.ride import run as ride
 
     t0 = time.perf_counter()
     try:
@@ -345,7 +345,7 @@ def _threads(tasks, workers, on_result, **_):
     import mujoco
     from mujoco import rollout
 
-    from ridesim.ride import ride
+    from ridesim.ride import run as ride
 
     def prepare(t):
         t0 = time.perf_counter()

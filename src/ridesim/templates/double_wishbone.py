@@ -6,7 +6,7 @@ axis through the two body-side bushes). Tie rod (front, to a fixed rack) or toe 
 spring/damper acts between a point on the lower arm (it rotates with the arm about its
 bush axis) and a body point. DPs: the eight linkage hardpoints, 24 coordinates.
 """
-from ridesim.templates import Hardpoint, Joint, Template
+from ridesim.templates.base import Hardpoint, Joint, Template
 
 TEMPLATE = Template(
     name="double_wishbone",

@@ -5,7 +5,7 @@ lower trailing, upper lateral (UF) and upper trailing (UR). The paper's 27 DPs l
 the tenth hardpoint (upper trailing, body side). The spring/damper is not in the paper:
 it acts between a carrier point and a body point that the vehicle file states.
 """
-from ridesim.templates import Hardpoint, Joint, Template
+from ridesim.templates.base import Hardpoint, Joint, Template
 
 _LINKS = (
     ("tie_rod", "tie rod (toe link)"),

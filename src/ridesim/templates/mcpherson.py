@@ -5,7 +5,7 @@ study). Lower arm: SR (ball joint on the knuckle, bush axis on the body). Strut:
 (the knuckle's strut axis slides through the top mount). Steering axis: lower ball
 joint to strut top mount.
 """
-from ridesim.templates import Hardpoint, Joint, Template
+from ridesim.templates.base import Hardpoint, Joint, Template
 
 TEMPLATE = Template(
     name="mcpherson",

@@ -9,10 +9,10 @@ import numpy as np
 
 from ridesim import files
 from ridesim.ride import metrics, tyre
-from ridesim.roads import roads
-from ridesim.ride.ride import POSITIONS, RunResult, RunSpec
+from ridesim.roads import profiles as roads
+from ridesim.ride.run import POSITIONS, RunResult, RunSpec
 from ridesim.ride.road_input import effective_heights
-from ridesim.vehicle.vehicle import Vehicle, si
+from ridesim.vehicle.reader import Vehicle, si
 
 LABELS = {"driver": "driver seat", "floor": "floor (driver's foot)", "steering": "steering wheel",
           "vip": "VIP (rear right seat)", "passenger": "passenger seat"}

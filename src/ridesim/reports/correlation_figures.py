@@ -8,7 +8,7 @@ import numpy as np
 
 from ridesim import files
 from ridesim.correlate.runs import Comparison, psd
-from ridesim.reports.report import Page, _f
+from ridesim.reports.study_page import Page, _f
 
 RUN_METRICS = (("rmsi", "RMSI mean"), ("a_w", "a_w"), ("vdv", "VDV"))
 

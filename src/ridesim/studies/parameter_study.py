@@ -33,7 +33,7 @@ Study file::
     # samples = 16, seed = 0           # lhs / sobol
     # points = [[18.0, 30.0], ...]     # list: one row per run, in parameter order
 
-    [run]                              # the base run (ridesim.ride.ride.RunSpec fields)
+    [run]                              # the base run (ridesim.ride.run.RunSpec fields)
     road = "bar:height_mm=10,length_mm=10"
     speed_kph = 40.0
     duration_s = 3.0
@@ -61,12 +61,12 @@ from pathlib import Path
 import numpy as np
 
 from ridesim import inputs
-from ridesim.roads import roads
+from ridesim.roads import profiles as roads
 from ridesim.studies import sweep
 from ridesim.errors import UserError
 from ridesim.files import atomic_path, write_text
 from ridesim.model.builder import SENSOR_POSITIONS
-from ridesim.vehicle.vehicle import Vehicle
+from ridesim.vehicle.reader import Vehicle
 
 DESIGNS = ("grid", "list", "lhs", "sobol")
 RUN_PARAMETERS = ("speed_kph", "duration_s", "settle_s", "timestep_s")
@@ -187,7 +187,7 @@ class Names:
     """What a study may vary and report for one vehicle and road (for did-you-mean)."""
 
     def __init__(self, vehicle: Vehicle, road_spec):
-        from ridesim.design.design_matrix import axle_dps
+        from ridesim.design.matrix import axle_dps
 
         self.vehicle = vehicle
         d = vehicle.to_dict()
@@ -452,7 +452,7 @@ def parse_param_flag(names: Names, text: str) -> Parameter:
 def _base_run(d: dict | None, where: str, folder: Path | None = None) -> dict:
     """The study's base run as RunSpec fields; a road given as a .toml file is read here
     (relative to ``folder``), so every worker gets the road itself."""
-    from ridesim.ride.ride import RunSpec
+    from ridesim.ride.run import RunSpec
 
     d = dict(d or {})
     for key in d:
@@ -507,7 +507,7 @@ def load(path: str | Path, vehicle_path: str | None = None, overrides: dict | No
 
     ``overrides``: design, samples, seed, outputs (list) and run (a dict of RunSpec fields).
     """
-    from ridesim.vehicle import vehicle as vehicle_mod
+    from ridesim.vehicle import reader as vehicle_mod
 
     p = Path(path)
     try:
@@ -557,7 +557,7 @@ def from_options(study_path: str | None, vehicle_path: str | None, params=None, 
         return load(study_path, vehicle_path, {k: v for k, v in ov.items() if v is not None})
     if not params:
         raise StudyError("give a study file or at least one --param NAME=LOW:HIGH:N")
-    from ridesim.vehicle import vehicle as vehicle_mod
+    from ridesim.vehicle import reader as vehicle_mod
 
     return build(vehicle_mod.load(vehicle_path), params, outputs, design or "grid", samples, seed, run_overrides,
                  name="sweep", param_flags=True)

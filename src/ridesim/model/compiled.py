@@ -8,7 +8,7 @@ import mujoco
 import numpy as np
 
 from ridesim.model import builder, fe_modal, flexbody, statics
-from ridesim.vehicle.vehicle import Vehicle, to_mm
+from ridesim.vehicle.reader import Vehicle, to_mm
 
 KEY_SETTLED = "settled"
 

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ridesim.studies.study import Outcome, sensitivities
+from ridesim.studies.parameter_study import Outcome, sensitivities
 
 
 def plot_response(path, outcome: Outcome) -> None:

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ridesim.ride.ride import POSITIONS
+from ridesim.ride.run import POSITIONS
 from ridesim.studies.design_ride import CombinedMarks
 
 

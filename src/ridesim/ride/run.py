@@ -24,7 +24,7 @@ from ridesim.errors import UserError
 from ridesim.files import atomic_path
 from ridesim.model import builder, bushing_step, ring, statics
 from ridesim.ride.road_input import RoadInput, road_input
-from ridesim.vehicle.vehicle import TYRE_MODELS, Vehicle, si, to_mm
+from ridesim.vehicle.reader import TYRE_MODELS, Vehicle, si, to_mm
 
 POSITIONS = builder.SENSOR_POSITIONS
 MAX_LINK_VIOLATION_M = 0.005  # beyond this a run is a runaway, not a result

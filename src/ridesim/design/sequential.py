@@ -32,12 +32,12 @@ from typing import Protocol
 
 import numpy as np
 
-from ridesim.design.design_matrix import DesignMatrix, SdfSensitivity, axle_dps, fr_labels, moved_hardpoints, \
+from ridesim.design.matrix import DesignMatrix, SdfSensitivity, axle_dps, fr_labels, moved_hardpoints, \
     sdf_sensitivities
 from ridesim.errors import UserError
-from ridesim.kinematics.kinematics import AssemblyError
+from ridesim.kinematics.linkage import AssemblyError
 from ridesim.design.performance import DEFAULT_POINTS
-from ridesim.vehicle.vehicle import Axle
+from ridesim.vehicle.reader import Axle
 
 DEFAULT_LIMIT_MM = 20.0
 MAX_HALVINGS = 12

@@ -2,13 +2,13 @@
 
 One module per idea, collected here:
 
-* :mod:`ridesim.design.design_matrix` - Eq. 6 design matrices (finite differences and the exact
+* :mod:`ridesim.design.matrix` - Eq. 6 design matrices (finite differences and the exact
   implicit-function derivative), raw SDF sensitivities dC/dDP, step-convergence check.
 * :mod:`ridesim.design.axiomatic` - classification (strong / normal / weak with sign), matrix type
   (Table 4), dominant DPs, grouping into new DPs (Tables 10, 11), the ordering closest to
   triangular and the design order (Table 12). Kind-agnostic: an SDF or a ride matrix.
-* :mod:`ridesim.design.design_sequential` - sequential design (Eq. 9) with move limits and step control.
-* :mod:`ridesim.reports.design_report` - text tables, JSON and figures of all of the above.
+* :mod:`ridesim.design.sequential` - sequential design (Eq. 9) with move limits and step control.
+* :mod:`ridesim.reports.design_tables` - text tables, JSON and figures of all of the above.
 
 :func:`sdf_study` runs the whole SDF chain for one axle and returns a :class:`Study`; the
 ride half (Eq. 11, Tables 15-18, axiom 2) is :mod:`ridesim.studies.design_ride`.
@@ -23,13 +23,13 @@ from ridesim.design.axiomatic import (NORMAL, PAPER_GROUPS, PAPER_ORDER, STRONG,
                                Grouping, MatrixType, Ordering, best_ordering, classify, coupling_pattern,
                                design_order, dominant_dps, dominant_groups, matrix_type, paper_order_labels,
                                parse_groups, resolve_groups, upper_measure)
-from ridesim.design.design_matrix import (CONVERGENCE_STEPS_MM, DEFAULT_STEP_MM, DP, DesignMatrix, SdfSensitivity,
+from ridesim.design.matrix import (CONVERGENCE_STEPS_MM, DEFAULT_STEP_MM, DP, DesignMatrix, SdfSensitivity,
                                    StepCheck, axle_dps, fd_design_matrix, ift_design_matrix,
                                    relative_difference, sdf_design_matrix, sdf_sensitivities, step_convergence)
-from ridesim.design.design_sequential import (DEFAULT_LIMIT_MM, DesignProblem, Evaluation, LinearProblem, SdfProblem,
+from ridesim.design.sequential import (DEFAULT_LIMIT_MM, DesignProblem, Evaluation, LinearProblem, SdfProblem,
                                        SequentialResult, Step, problem_matrix, sequential_design)
 from ridesim.errors import UserError
-from ridesim.vehicle.vehicle import Axle, Vehicle
+from ridesim.vehicle.reader import Axle, Vehicle
 
 GROUP_PRESETS = ("paper", "dominant", "all")
 

@@ -33,11 +33,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from ridesim.ride import metrics
-from ridesim.roads import roads
-from ridesim.linear.linear import CORNER_NAMES, Harmonic, LinearModel, Validity, _CORNER_RE
+from ridesim.roads import profiles as roads
+from ridesim.linear.model import CORNER_NAMES, Harmonic, LinearModel, Validity, _CORNER_RE
 from ridesim.ride.road_input import corner_offset_m, road_input
-from ridesim.ride.ride import POSITIONS
-from ridesim.vehicle.vehicle import Vehicle
+from ridesim.ride.run import POSITIONS
+from ridesim.vehicle.reader import Vehicle
 
 PROBE_M = 1e-4  # amplitude of the identification road (m)
 PROBE_PERIODS = 2

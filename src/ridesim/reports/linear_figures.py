@@ -7,10 +7,10 @@ import io
 import numpy as np
 
 from ridesim import files
-from ridesim.linear.linear import Mode
-from ridesim.linear.linear_response import RandomResponse, Transmissibility
-from ridesim.ride.ride import POSITIONS
-from ridesim.reports.ride_report import LABELS
+from ridesim.linear.model import Mode
+from ridesim.linear.response import RandomResponse, Transmissibility
+from ridesim.ride.run import POSITIONS
+from ridesim.reports.ride_figures import LABELS
 
 TRANSMISSIBILITY_HZ = (0.3, 80.0, 400)  # the figure's and CSV's grid: from, to (Hz), points (log)
 

@@ -7,7 +7,6 @@ and :func:`to_mm` (used by the MJCF builder, statics and ride runs).
 """
 from __future__ import annotations
 
-import difflib
 import math
 import tomllib
 from dataclasses import dataclass, field, replace
@@ -17,11 +16,11 @@ from typing import Any
 
 import numpy as np
 
-from ridesim import inputs
+from ridesim import inputs, schema
 from ridesim.vehicle import bounds, force_elements as fe
 from ridesim.vehicle import tir as tirfile
 from ridesim.errors import UserError
-from ridesim.kinematics.kinematics import AssemblyError, Linkage
+from ridesim.kinematics.linkage import AssemblyError, Linkage
 from ridesim.vehicle.rigid_ring import RingTyre
 from ridesim.kinematics.sdf import SDF_NAMES, Corner, spin_axis_from_alignment
 from ridesim.templates import TEMPLATES, Template
@@ -310,91 +309,21 @@ _FR_UNIT = {"toe": "deg", "camber": "deg", "wheelbase_change": "mm", "kingpin_of
 
 
 # --- reading and validation ------------------------------------------------------------
-class _Reader:
-    """Walks a parsed TOML document and raises VehicleError with file and key path."""
+class _Reader(schema.Reader):
+    """schema.Reader for a vehicle file: VehicleError, ridesim.vehicle.bounds for numbers read
+    without bounds of their own, and a description of each missing key."""
 
     def __init__(self, origin: str, base_dir: Path | None = None):
-        self.origin = origin
-        self.base_dir = base_dir  # where relative file names in the vehicle file are found
+        super().__init__(origin, base_dir, VehicleError, _bound)
 
-    def fail(self, path: str, found: Any, expected: str) -> VehicleError:
-        return VehicleError(f"{self.origin}: {path}: found {inputs.shorten(found)}, expected {expected}")
+    def table(self, d: Any, path: str, required: tuple[str, ...], optional: tuple[str, ...] = (),
+              describe=None) -> dict:
+        return super().table(d, path, required, optional, describe or _describe)
 
-    def table(self, d: Any, path: str, required: tuple[str, ...], optional: tuple[str, ...] = ()) -> dict:
-        if not isinstance(d, dict):
-            raise self.fail(path, d, "a table")
-        allowed = required + optional
-        for key in d:
-            if key not in allowed:
-                close = difflib.get_close_matches(key, allowed, n=1)
-                hint = f" (did you mean '{close[0]}'?)" if close else ""
-                raise VehicleError(
-                    f"{self.origin}: {_join(path, key)}: unknown key{hint}; expected one of {', '.join(allowed)}"
-                )
-        for key in required:
-            if key not in d:
-                raise VehicleError(f"{self.origin}: {_join(path, key)}: missing; expected {_describe(key, path)}")
-        return d
 
-    def number(self, d: dict, key: str, path: str, lo: float | None = None, hi: float | None = None,
-               strict_lo: bool = False) -> float:
-        """A finite number within its bound: ridesim.vehicle.bounds' table for the key path, else
-        ``lo``/``hi`` as given, and never beyond +-bounds.MAX_MAGNITUDE."""
-        v = d[key]
-        p = _join(path, key)
-        if isinstance(v, bool) or not isinstance(v, (int, float)):
-            raise self.fail(p, v, "a number")
-        v = float(v)
-        if not math.isfinite(v):
-            raise self.fail(p, v, "a finite number")
-        b = bounds.find(p) if lo is None and hi is None else None
-        if b is not None:
-            if not b.lo <= v <= b.hi:
-                raise self.fail(p, v, bounds.describe(b))
-            return v
-        if lo is not None and (v <= lo if strict_lo else v < lo):
-            raise self.fail(p, v, f"a number {'>' if strict_lo else '>='} {lo:g}")
-        if hi is not None and v > hi:
-            raise self.fail(p, v, f"a number <= {hi:g}")
-        if abs(v) > bounds.MAX_MAGNITUDE:
-            raise self.fail(p, v, f"a number of magnitude <= {bounds.MAX_MAGNITUDE:g}")
-        return v
-
-    def vector(self, d: dict, key: str, path: str, n: int = 3, positive: bool = False,
-               limit: float | None = None) -> tuple[float, ...]:
-        """``n`` finite numbers, each within ridesim.vehicle.bounds' range for the key path, else
-        positive if asked and within +-``limit`` (default 1e5)."""
-        v = d[key]
-        p = _join(path, key)
-        b = bounds.find(p) if not positive and limit is None else None
-        if not isinstance(v, list) or len(v) != n:
-            raise self.fail(p, v, f"a list of {n} numbers")
-        out = []
-        for x in v:
-            if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(float(x)):
-                raise self.fail(p, v, f"a list of {n} finite numbers")
-            if b is not None and not b.lo <= x <= b.hi:
-                raise self.fail(p, v, f"values in {b.lo:g}..{b.hi:g} {b.unit}")
-            if positive and x <= 0:
-                raise self.fail(p, v, f"{n} positive numbers")
-            if b is None and abs(x) > (1e5 if limit is None else limit):
-                raise self.fail(p, v, f"values within +-{1e5 if limit is None else limit:g}")
-            out.append(float(x))
-        return tuple(out)
-
-    def inertia(self, d: dict, key: str, path: str) -> tuple[float, ...]:
-        """Three principal inertias within their bound that a rigid body can have (A + B >= C)."""
-        v = self.vector(d, key, path)
-        if 2.0 * max(v) > sum(v) * (1.0 + 1e-9):
-            raise self.fail(_join(path, key), list(v), "principal inertias that obey the triangle inequality "
-                            "(each at most the sum of the other two)")
-        return v
-
-    def choice(self, d: dict, key: str, path: str, choices: tuple[str, ...]) -> str:
-        v = d[key]
-        if v not in choices:
-            raise self.fail(_join(path, key), v, "one of " + ", ".join(repr(c) for c in choices))
-        return v
+def _bound(path: str) -> tuple[float, float, str] | None:
+    b = bounds.find(path)
+    return None if b is None else (b.lo, b.hi, b.unit)
 
 
 def _join(path: str, key: str) -> str:
@@ -444,7 +373,7 @@ def parse(text: str, origin: str = "<vehicle>", base_dir: Path | None = None) ->
     axles = {pos: _axle(rd, axles_doc[pos], f"axles.{pos}", pos) for pos in ("front", "rear")}
     sens = rd.table(doc["sensors"], "sensors", tuple(f"{s}_mm" for s in SENSOR_NAMES))
     sensors = {s: rd.vector(sens, f"{s}_mm", "sensors") for s in SENSOR_NAMES}
-    from ridesim.seats import seat
+    from ridesim.seats import layout as seat
 
     seats = seat.read(origin, doc.get("seats"))
     vehicle = Vehicle(name.strip(), body, axles, sensors, seats, source=text, origin=origin, folder=base_dir)

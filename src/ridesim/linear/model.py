@@ -47,12 +47,12 @@ import mujoco
 import numpy as np
 
 from ridesim import blas
-from ridesim.ride import metrics, ride
-from ridesim.roads import roads
+from ridesim.ride import metrics, run as ride
+from ridesim.roads import profiles as roads
 from ridesim.errors import UserError
 from ridesim.model import builder, ring
-from ridesim.seats import seat
-from ridesim.vehicle.vehicle import Vehicle
+from ridesim.seats import layout as seat
+from ridesim.vehicle.reader import Vehicle
 
 FD_EPS = 1e-6
 MODE_MAX_HZ = 100.0

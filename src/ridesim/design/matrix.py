@@ -2,7 +2,7 @@
 
 A :class:`DesignMatrix` is plain data (FR labels, DP labels, the matrix) whatever its kind,
 so the classification, sequence and report code (:mod:`ridesim.design.axiomatic`,
-:mod:`ridesim.design.design_sequential`, :mod:`ridesim.reports.design_report`) take an SDF matrix (built
+:mod:`ridesim.design.sequential`, :mod:`ridesim.reports.design_tables`) take an SDF matrix (built
 here) and a ride matrix (from perturbed ride runs, :mod:`ridesim.studies.ride_matrix`) alike.
 
 SDF matrix (Eq. 6): FR_i = the performance index I_i of Eq. 5 (dimensionless), DP_j = a
@@ -13,7 +13,7 @@ Two methods:
   perturbed hardpoints, (I(DP + h) - I(DP - h)) / 2h (a full re-solve per perturbation).
 * ``"ift"``: exact derivative through the implicit-function theorem. At each stroke point
   dq/dDP = -Phi_q^-1 Phi_DP (one factorisation of the Newton-Raphson Jacobian per stroke
-  point, all DPs at once, no re-solve; :meth:`ridesim.kinematics.kinematics.Linkage.pose_sensitivity`),
+  point, all DPs at once, no re-solve; :meth:`ridesim.kinematics.linkage.Linkage.pose_sensitivity`),
   then dC/dDP = dC/dq dq/dDP + dC/dDP|q (:meth:`ridesim.kinematics.sdf.Corner.sensitivities`), then
   dI/dDP = 2 trapz((C - Cbar) dC/dDP) / trapz(Cbar^2), the exact derivative of the
   trapezoidal Eq. 5 on the same stroke grid. Phi_DP and the SDF partials are analytic
@@ -32,7 +32,7 @@ from scipy.integrate import trapezoid
 from ridesim.errors import UserError
 from ridesim.design.performance import DEFAULT_POINTS, index_from_curves, performance_index, study_travel
 from ridesim.templates import dp_label
-from ridesim.vehicle.vehicle import Axle
+from ridesim.vehicle.reader import Axle
 
 DEFAULT_STEP_MM = 0.05  # central differences: max rel. error vs IFT ~2e-5 here (O(h^2); 8e-5 at 0.1 mm)
 CONVERGENCE_STEPS_MM = (1.0, 0.3, 0.1, 0.03, 0.01, 0.003)
@@ -67,7 +67,7 @@ def hardpoint_tangents(coords, names) -> dict[str, np.ndarray]:
 
     Returns {name: (M, 3)} for every name in ``names`` (zeros where a direction does not move
     that point), M = len(coords): the ``tangents`` argument of
-    :meth:`ridesim.kinematics.kinematics.Linkage.hardpoint_jacobian` and :meth:`ridesim.kinematics.sdf.Corner.sensitivities`.
+    :meth:`ridesim.kinematics.linkage.Linkage.hardpoint_jacobian` and :meth:`ridesim.kinematics.sdf.Corner.sensitivities`.
     """
     out = {n: np.zeros((len(coords), 3)) for n in names}
     for m, (name, c) in enumerate(coords):

@@ -8,8 +8,8 @@ import numpy as np
 
 from ridesim import files
 from ridesim.design.axiomatic import Classification, classify, normalised
-from ridesim.design.design_matrix import DesignMatrix
-from ridesim.design.design_sequential import SequentialResult
+from ridesim.design.matrix import DesignMatrix
+from ridesim.design.sequential import SequentialResult
 
 GOAL_REDUCTION = 0.90  # the study's goal for the sum of the front indices
 

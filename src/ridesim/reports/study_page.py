@@ -204,7 +204,7 @@ def _classification(page: Page, dm, cl, dominant, caption: str) -> None:
 
 
 def _sdf_section(page: Page, st, outdir: Path, axle: str, table_no: int, fd_check: float | None) -> None:
-    from ridesim.reports import design_report
+    from ridesim.reports import design_tables as design_report
 
     s = st.sdf[axle]
     dm = s.matrix
@@ -236,7 +236,7 @@ def _sdf_section(page: Page, st, outdir: Path, axle: str, table_no: int, fd_chec
 
 
 def _new_dps_section(page: Page, st, axle: str, table_no: int) -> None:
-    from ridesim.reports import design_report
+    from ridesim.reports import design_tables as design_report
 
     s = st.sdf[axle]
     page.h(3, f"Table {table_no}: new DPs, {axle} axle (groups '{s.groups}')")
@@ -274,8 +274,8 @@ def _order_section(page: Page, st) -> None:
 
 
 def _sequential_section(page: Page, st, outdir: Path, axle: str, fig_no: int) -> None:
-    from ridesim.design import design
-    from ridesim.reports import design_report
+    from ridesim.design import sdf_study as design
+    from ridesim.reports import design_tables as design_report
 
     s = st.sdf[axle]
     r = s.result
@@ -320,7 +320,7 @@ def _fe_modes_section(page: Page, modes) -> None:
 
 
 def _ride_section(page: Page, st, outdir: Path, axle: str, table_no: int) -> None:
-    from ridesim.reports import design_report
+    from ridesim.reports import design_tables as design_report
     from ridesim.design.axiomatic import classify, dominant_dps, matrix_type
 
     dm = st.ride[axle]
@@ -347,7 +347,7 @@ def _ride_section(page: Page, st, outdir: Path, axle: str, table_no: int) -> Non
 
 
 def _combined_section(page: Page, st, outdir: Path, axle: str, table_no: int) -> None:
-    from ridesim.reports.design_ride_report import plot_combined
+    from ridesim.reports.design_ride_figures import plot_combined
 
     cm = st.marks[axle]
     page.h(3, f"Table {table_no}: combined matrix, {axle} axle")
@@ -424,7 +424,7 @@ def _axiom2_section(page: Page, st) -> None:
 
 
 def _fig8_section(page: Page, st, outdir: Path) -> None:
-    from ridesim.reports.design_ride_report import plot_sdf_curves
+    from ridesim.reports.design_ride_figures import plot_sdf_curves
 
     page.h(3, "Fig. 8: SDF curves of the design, the target, axiom 1 and axiom 2")
     for k, axle in enumerate(("front", "rear")):
@@ -441,7 +441,7 @@ def _fig8_section(page: Page, st, outdir: Path) -> None:
 def verdict(st) -> tuple[str, str]:
     """(short verdict, explanation) of the paper's headline: axiom 2 lowers the VIP's mean RMSI."""
     from ridesim.studies.design_ride import linear_prediction
-    from ridesim.ride.ride import POSITIONS
+    from ridesim.ride.run import POSITIONS
 
     r = st.result
     vip = POSITIONS.index("vip")
@@ -490,8 +490,8 @@ def verdict(st) -> tuple[str, str]:
 
 
 def _fig9_section(page: Page, st, outdir: Path) -> None:
-    from ridesim.reports.design_ride_report import plot_rmsi_bars
-    from ridesim.ride.ride import POSITIONS
+    from ridesim.reports.design_ride_figures import plot_rmsi_bars
+    from ridesim.ride.run import POSITIONS
 
     page.h(3, "Fig. 9: mean RMSI per position")
     name = "fig9_rmsi.png"
@@ -540,7 +540,7 @@ def _clip_section(page: Page, st, outdir: Path, quick: bool) -> list[str]:
     (ridesim render --compare); small and without slow motion under --quick. Returns the
     files written (none where no headless OpenGL works: the page says why)."""
     from ridesim.reports import render
-    from ridesim.ride.ride import RunSpec
+    from ridesim.ride.run import RunSpec
 
     from dataclasses import replace
 
@@ -611,7 +611,7 @@ class ReportResult:
 
 
 def _fd_check(axle) -> float:
-    from ridesim.design.design_matrix import fd_design_matrix, ift_design_matrix, relative_difference
+    from ridesim.design.matrix import fd_design_matrix, ift_design_matrix, relative_difference
 
     return float(np.nanmax(relative_difference(fd_design_matrix(axle).matrix, ift_design_matrix(axle).matrix)))
 
@@ -627,9 +627,9 @@ def write_report(outdir, vehicle=None, quick: bool = False, executor: str = "pro
     from ridesim.model import modal
     from ridesim.studies import design_ride, sweep
     from ridesim.model import fe_modal
-    from ridesim.vehicle import vehicle as vehicle_mod
+    from ridesim.vehicle import reader as vehicle_mod
     from ridesim.design.axiomatic import dominant_dps
-    from ridesim.ride.ride import RunSpec
+    from ridesim.ride.run import RunSpec
 
     t0 = time.perf_counter()
     outdir = Path(outdir)
