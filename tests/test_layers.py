@@ -5,7 +5,7 @@ from pathlib import Path
 
 SRC = Path(__file__).resolve().parents[1] / "src" / "ridesim"
 # Lowest first. "core" are the small shared modules at the top of the package.
-LAYERS = ["core", "templates", "kinematics", "seats", "vehicle", "design", "roads", "model", "ride", "studies",
+LAYERS = ["core", "paper", "templates", "tyres", "kinematics", "seats", "bodies", "powertrain", "vehicle", "design", "roads", "model", "ride", "studies",
           "linear", "rigs", "correlate", "reports", "api", "cli"]
 CORE = {"blas", "errors", "files", "inputs", "notes", "outputs", "interrupts", "mjlog", "progress", "registry",
         "schema"}
@@ -23,8 +23,21 @@ def layer(parts: list[str]) -> str:
     return head if head in LAYERS else ""
 
 
+def runtime_nodes(tree: ast.AST):
+    """Every node of ``tree`` except those under ``if TYPE_CHECKING:`` (type-only imports)."""
+    todo = [tree]
+    while todo:
+        n = todo.pop()
+        yield n
+        for c in ast.iter_child_nodes(n):
+            if isinstance(c, ast.If) and "TYPE_CHECKING" in ast.unparse(c.test):
+                todo.extend(c.orelse)
+            else:
+                todo.append(c)
+
+
 def imports(path: Path, src: Path):
-    for n in ast.walk(ast.parse(path.read_text())):
+    for n in runtime_nodes(ast.parse(path.read_text())):
         if isinstance(n, ast.ImportFrom) and n.level == 0 and n.module and n.module.split(".")[0] == "ridesim":
             mod = n.module.split(".")[1:]
             if mod:
@@ -78,7 +91,7 @@ def module_graph(src: Path = SRC) -> dict[str, set[str]]:
     mods = {(k[: -len(".__init__")] if k.endswith(".__init__") else k): f for k, f in mods.items()}
     graph: dict[str, set[str]] = {m: set() for m in mods}
     for m, f in mods.items():
-        for n in ast.walk(ast.parse(f.read_text())):
+        for n in runtime_nodes(ast.parse(f.read_text())):
             targets = []
             if isinstance(n, ast.ImportFrom) and n.level == 0 and n.module and n.module.split(".")[0] == "ridesim":
                 base = ".".join(n.module.split(".")[1:])
@@ -144,3 +157,33 @@ def test_no_module_is_named_like_its_package():
            and (f.stem == f.parent.name or f.stem.startswith(f.parent.name + "_")
                 or f.stem.endswith("_" + f.parent.name.rstrip("s")) or f.stem == f.parent.name.rstrip("s"))]
     assert bad == []
+
+
+#: Subsystem names: each is a string in the packages that own it (and the paper's data), no other.
+SUBSYSTEM_NAMES = ("rigid_ring", "envelope", "mcpherson", "five_link", "double_wishbone", "lumps")
+
+
+def packages_naming(name: str, src: Path = SRC) -> set[str]:
+    """The packages (or top-level modules) of src/ridesim holding ``name`` as a string constant."""
+    out = set()
+    for f in src.rglob("*.py"):
+        tree = ast.parse(f.read_text())
+        if any(isinstance(n, ast.Constant) and n.value == name for n in ast.walk(tree)):
+            rel = f.relative_to(src).parts
+            out.add(rel[0] if len(rel) > 1 else f.stem)
+    return out
+
+
+def test_a_subsystem_is_named_in_at_most_two_packages():
+    """The builder, the CLI and the runs read the registries; they do not branch on a name."""
+    found = {name: sorted(packages_naming(name)) for name in SUBSYSTEM_NAMES}
+    assert {k: v for k, v in found.items() if len(v) > 2} == {}
+
+
+def test_type_only_imports_are_not_counted(tmp_path):
+    (tmp_path / "model").mkdir()
+    (tmp_path / "model" / "x.py").write_text(
+        "from typing import TYPE_CHECKING\nif TYPE_CHECKING:\n    from ridesim.reports import y\n")
+    (tmp_path / "reports").mkdir()
+    (tmp_path / "reports" / "y.py").write_text("")
+    assert violations(tmp_path) == []
