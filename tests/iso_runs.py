@@ -6,7 +6,7 @@ import pytest
 
 from ridesim.linear import model as linear, response as linear_response
 from ridesim.ride import metrics, run as ride
-from ridesim.roads import profiles as roads
+from ridesim import roads
 
 ROAD = "iso8608:class=B,seed=1,length_m=300"
 SPEED_KPH = 60.0

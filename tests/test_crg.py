@@ -10,7 +10,7 @@ import pycrg
 import pytest
 
 import ridesim
-from ridesim.roads import profiles as roads
+from ridesim import roads
 from ridesim.vehicle.reader import si
 
 RUN = dict(speed_kph=40.0, duration_s=1.6)

@@ -16,7 +16,7 @@ from images import assert_drawn_png
 from ridesim.linear import model as linear, response as linear_response
 from ridesim.model import modal
 from ridesim.ride import run as ride
-from ridesim.roads import profiles as roads
+from ridesim import roads
 from ridesim.studies import design_ride
 from ridesim.model import statics
 

@@ -336,7 +336,7 @@ def test_visual_units_key_checked(exported_text, tmp_path):
 
 def test_road_surface_follows_the_profile_and_keeps_its_edges():
     from ridesim.model import visuals
-    from ridesim.roads import profiles as roads
+    from ridesim import roads
 
     for road in (roads.Pothole(depth=0.03, length=0.4, position=5.0), roads.BarCleat()):
         v, f, tex = visuals.road_surface(road, 10.0, -2.0, 12.0)

@@ -25,7 +25,7 @@ import pytest
 import scipy.signal
 
 from ridesim.ride import run as ride
-from ridesim.roads import profiles as roads
+from ridesim import roads
 from ridesim.model import builder, quarter_car, statics
 
 G = 9.81

@@ -12,7 +12,7 @@ import pytest
 
 import ridesim
 from ridesim.ride import run as ride
-from ridesim.roads import profiles as roads
+from ridesim import roads
 
 RADIUS, U_OBST, DU = 0.0508, 50.0, 0.002
 

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from ridesim.errors import UserError
-from ridesim.roads.profiles import (
+from ridesim.roads import (
     BarCleat,
     CsvProfile,
     HaversineBump,
@@ -197,7 +197,7 @@ def test_bad_specs_raise_value_error_naming_the_problem(spec, message):
 
 
 def test_road_file_gives_the_same_road_and_names_itself_in_errors(tmp_path):
-    from ridesim.roads.profiles import RoadError, load_road_file, road_from_spec
+    from ridesim.roads import RoadError, load_road_file, road_from_spec
 
     good = tmp_path / "bump.toml"
     good.write_text('[road]\nkind = "haversine"\nheight_mm = 15\nlength_mm = 400\n')

@@ -23,7 +23,7 @@ import numpy as np
 import pytest
 
 from ridesim.ride import run as ride
-from ridesim.roads import profiles as roads
+from ridesim import roads
 from ridesim.studies import ride_matrix, parameter_study as study, sweep
 from ridesim.design.matrix import axle_dps
 from ridesim.errors import UserError

@@ -19,7 +19,7 @@ import numpy as np
 
 from ridesim.linear import model as linear, response as linear_response
 from ridesim.ride import metrics, run as ride
-from ridesim.roads import profiles as roads
+from ridesim import roads
 from ridesim.vehicle import reader as vehicle
 
 SPEED_KPH = 60.0

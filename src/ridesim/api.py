@@ -230,7 +230,7 @@ def run_spec(road="bar", speed_kph: float = 40.0, duration_s: float = 3.0, **opt
 
     ``options``: the other RunSpec fields (settle_s, tyre, timestep_s, ...).
     """
-    from ridesim.roads import profiles as roads
+    from ridesim import roads
     from ridesim.ride.run import RunSpec
 
     if isinstance(road, (str, Path)) and str(road).endswith(".toml"):
@@ -276,7 +276,7 @@ def load_run(path: str | Path) -> Run:
 # --- roads -------------------------------------------------------------------------------
 def road(spec) -> "Road":
     """A road profile from a spec string, a table or a road .toml file; ``.height(x_m, 'left')`` in m."""
-    from ridesim.roads import profiles as roads
+    from ridesim import roads
 
     if isinstance(spec, (str, Path)) and str(spec).endswith(".toml"):
         spec = roads.load_road_file(spec)

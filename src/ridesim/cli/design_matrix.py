@@ -75,7 +75,7 @@ def _cmd_ride_matrix(args) -> int:
     """`design-matrix --kind ride`: Eq. 11 from perturbed ride runs (design_ride)."""
     from ridesim import files
     from ridesim.reports import design_tables as design_report
-    from ridesim.roads import profiles as roads
+    from ridesim import roads
     from ridesim.studies import design_ride, sweep
     from ridesim.design.axiomatic import classify, dominant_dps, matrix_type
     from ridesim.ride.run import RunSpec

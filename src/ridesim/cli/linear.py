@@ -15,7 +15,7 @@ def cmd_linear(args) -> int:
     from ridesim.linear import model as linear, response as linear_response
     from ridesim.reports import linear_figures as linear_report
     from ridesim.ride import run as ride
-    from ridesim.roads import profiles as roads
+    from ridesim import roads
 
     v = _vehicle(args)
     road = None

@@ -38,7 +38,7 @@ def _tyre_rig(v, args, npz, png) -> dict:
         out["longitudinal_stiffness_n_per_m"] = {"model": tyre_rig.longitudinal_stiffness(rig),
                                                  "tir": rig.ring.longitudinal_stiffness(rig.fz_static)}
     if args.road is not None:
-        from ridesim.roads import profiles as roads
+        from ridesim import roads
 
         road = roads.load_road_file(args.road) if args.road.endswith(".toml") else args.road
         speed = 40.0 if args.speed is None else args.speed

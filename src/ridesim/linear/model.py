@@ -48,7 +48,7 @@ import numpy as np
 
 from ridesim import blas
 from ridesim.ride import metrics, run as ride
-from ridesim.roads import profiles as roads
+from ridesim import roads
 from ridesim.errors import UserError
 from ridesim.model import builder, ring
 from ridesim.seats import layout as seat

@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ridesim.ride import metrics
-from ridesim.roads import profiles as roads
+from ridesim import roads
 from ridesim.linear.model import CORNER_NAMES, Harmonic, LinearModel, Validity, _CORNER_RE
 from ridesim.ride.road_input import corner_offset_m, road_input
 from ridesim.ride.run import POSITIONS

@@ -228,7 +228,7 @@ class _Builder:
 
     def _road_features(self):
         """Visual blocks for discrete road features (the physics reads the profile, not these)."""
-        from ridesim.roads import profiles as roads
+        from ridesim import roads
 
         r = self.road
         pos, quat = chassis_pose(self.v)

@@ -323,7 +323,7 @@ def scene(vehicle, run_spec, times: np.ndarray, label: str, exaggerate: float = 
     post-processing) keeping the states at ``times``, and build its render model."""
     from ridesim.model import builder, visuals
     from ridesim.ride import run as ride
-    from ridesim.roads import profiles as roads
+    from ridesim import roads
 
     prep = ride.prepare(vehicle, run_spec)
     dt, n = prep.spec.timestep_s, prep.nstep

@@ -9,7 +9,7 @@ import numpy as np
 
 from ridesim import files
 from ridesim.ride import metrics, tyre
-from ridesim.roads import profiles as roads
+from ridesim import roads
 from ridesim.ride.run import POSITIONS, RunResult, RunSpec
 from ridesim.ride.road_input import effective_heights
 from ridesim.vehicle.reader import Vehicle, si

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ridesim.ride import tyre
-from ridesim.roads import profiles as roads
+from ridesim import roads
 from ridesim.roads.crg import CrgRoad
 from ridesim.vehicle.reader import Vehicle, si
 

@@ -18,7 +18,7 @@ from ridesim.errors import UserError
 from ridesim.files import atomic_path
 from ridesim.model import builder, ring, statics
 from ridesim.ride import tyre
-from ridesim.roads import profiles as roads
+from ridesim import roads
 from ridesim.vehicle import bounds
 from ridesim.vehicle.rigid_ring import RingTyre
 from ridesim.vehicle.reader import Vehicle

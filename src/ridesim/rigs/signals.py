@@ -65,10 +65,10 @@ class PostSignal:
 
 def parse(spec: str) -> tuple[str, dict]:
     """``--signal`` text -> (kind, {key: text}); SignalError names what was expected."""
-    from ridesim.roads import profiles as roads
+    from ridesim.roads import specs
 
     try:
-        kind, values = roads._parse_spec_string(spec)
+        kind, values = specs._parse_spec_string(spec)
     except ValueError as err:
         raise SignalError(f"--signal {inputs.shorten(spec)}: {err}") from None
     kind = kind.strip().lower()

@@ -30,7 +30,8 @@ import numpy as np
 from ridesim import inputs
 from ridesim.errors import UserError
 from ridesim.files import atomic_path
-from ridesim.roads.profiles import BarCleat, CsvProfile, HaversineBump, Iso8608, Pothole, Road, RoadError, Step
+from ridesim.roads.profiles import (BarCleat, CsvProfile, HaversineBump, Iso8608, Pothole, Road, RoadError, Step,
+                                    _check_track)
 
 #: The OpenCRG data formats (the ``#:`` line of ``$KD_DEFINITION``).
 CRG_FORMATS = ("KRBI", "KDBI", "LRFI", "LDFI")
@@ -115,8 +116,6 @@ class CrgRoad(Road):
 
     def height(self, x, track: str, half_track_m: float | None = None) -> np.ndarray:
         """Height (m) of ``track`` at distances ``x`` (m) from the road's start; ``half_track_m``: see lateral."""
-        from ridesim.roads.profiles import _check_track
-
         _check_track(track)
         x = np.asarray(x, dtype=float)
         u = np.clip(self.start_m + x, self._u[0], self._u[1])

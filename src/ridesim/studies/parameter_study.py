@@ -61,7 +61,8 @@ from pathlib import Path
 import numpy as np
 
 from ridesim import inputs
-from ridesim.roads import profiles as roads
+from ridesim import roads
+from ridesim.roads import specs
 from ridesim.studies import sweep
 from ridesim.errors import UserError
 from ridesim.files import atomic_path, write_text
@@ -176,11 +177,10 @@ def _road_kind_keys(road_spec) -> tuple[str, dict]:
 
 def _road_numeric_keys(kind: str) -> dict[str, bool]:
     """Numeric keys of a road kind -> True when the key takes an integer."""
-    specs = getattr(roads, "_SPECS", {})
-    if kind not in specs:
+    if kind not in specs._SPECS:
         return {}
-    return {k: conv is roads._integer for k, (_, conv) in specs[kind][1].items()
-            if conv in (roads._mm, roads._number, roads._integer)}
+    return {k: conv is specs._integer for k, (_, conv) in specs._SPECS[kind][1].items()
+            if conv in (specs._mm, specs._number, specs._integer)}
 
 
 class Names:

@@ -39,7 +39,7 @@ import numpy as np
 from ridesim import __version__, blas, inputs, interrupts
 from ridesim.errors import UserError
 from ridesim.files import WriteError, write_text
-from ridesim.roads import profiles as roads
+from ridesim import roads
 from ridesim.vehicle.reader import to_mm
 
 EXECUTORS = ("serial", "threads", "processes", "dask")
