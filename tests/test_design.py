@@ -154,7 +154,7 @@ def test_grouped_matrix_is_the_derivative_along_the_group_direction(car):
     """A' = A D: the new DP1' (tie rod outer z up, inner z down) by finite differences."""
     ax = car.axle("front")
     dm = design.ift_design_matrix(ax)
-    gr = design.resolve_groups(design.PAPER_GROUPS["mcpherson"], dm)
+    gr = design.resolve_groups(design.paper_groups(ax.template), dm)
     assert gr.groups[0].weights == (1.0, -1.0)  # opposite signs: their toe effects add
     a1 = gr.apply(dm).matrix[:, 0]
     h = 0.02

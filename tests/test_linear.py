@@ -46,7 +46,8 @@ def _half_car(v) -> dict[str, float]:
         ax = v.axle(name)
         mr = statics.design_motion_ratio(ax)
         x = ax.hardpoints["wheel_centre"][0] / 1e3 - xcg
-        m[2 + i, 2 + i] = 2 * (statics.unsprung_kg(v, name) - 0.5 * ax.masses.get("lower_arm_kg", 0.0))
+        arm = ax.masses.arms.get("lower_arm")
+        m[2 + i, 2 + i] = 2 * (statics.unsprung_kg(v, name) - 0.5 * (arm.kg if arm else 0.0))
         g = np.array([1.0, x, 0.0, 0.0])
         g[2 + i] = -1.0  # suspension deflection: body point over the axle minus wheel
         k += 2e3 * ax.spring.rate_n_per_mm * mr**2 * np.outer(g, g)

@@ -87,10 +87,10 @@ def two_dof_model(veh, info: quarter_car.QuarterCarInfo, rod: dict | None) -> Tw
             out["rod_com"] = hp["strut_top"] + poses.R[0] @ rod["ipos_mm"]
         return {k: np.asarray(val) * 1e-3 for k, val in out.items()}, poses
 
-    parts = [("wc", masses["carrier_kg"] * ((1 - builder.STRUT_ROD_FRACTION) if mcpherson else 1.0)),
-             ("wc", masses["wheel_kg"])]
+    parts = [("wc", masses.carrier_kg * ((1 - builder.STRUT_ROD_FRACTION) if mcpherson else 1.0)),
+             ("wc", masses.wheel_kg)]
     if mcpherson:
-        parts += [("arm_com", masses["lower_arm_kg"]), ("rod_com", rod["mass"])]
+        parts += [("arm_com", masses.arms["lower_arm"].kg), ("rod_com", rod["mass"])]
     m_total = info.sprung_kg + sum(m for _, m in parts)
     k_s, c_s = axle.spring.rate_n_per_mm * 1e3, axle.spring.damping_ns_per_m
     k_t, c_t = axle.tyre.stiffness_n_per_mm * 1e3, axle.tyre.damping_ns_per_m
@@ -133,15 +133,15 @@ def two_dof_model(veh, info: quarter_car.QuarterCarInfo, rod: dict | None) -> Tw
     rot = poses.R[0]
     m_zs = sum(m * vel[key][2] for key, m in parts)
     m_ss = sum(m * vel[key] @ vel[key] for key, m in parts)
-    m_ss += omega @ rot @ np.diag(masses["carrier_inertia_kgm2"]) @ rot.T @ omega
-    i_w = rot @ np.diag(masses["wheel_inertia_kgm2"]) @ rot.T
+    m_ss += omega @ rot @ np.diag(masses.carrier_inertia_kgm2) @ rot.T @ omega
+    i_w = rot @ np.diag(masses.wheel_inertia_kgm2) @ rot.T
     spin = rot @ axle.corner().spin_axis0
     m_ss += omega @ i_w @ omega - (spin @ i_w @ omega) ** 2 / (spin @ i_w @ spin)  # the wheel spins freely
     if mcpherson:
         m_ss += omega @ rot @ np.diag(rod["inertia"]) @ rot.T @ omega  # rod turns with the carrier
         r = 2 * (p_eq["arm_com"] - foot * 1e-3)  # ball joint from the hinge axis; hinge rate from its velocity
         theta_rate = np.cross(hinge, r) @ (2 * vel["arm_com"]) / (r @ r)
-        m_ss += theta_rate**2 * hinge @ np.diag(masses["lower_arm_inertia_kgm2"]) @ hinge
+        m_ss += theta_rate**2 * hinge @ np.diag(masses.arms["lower_arm"].inertia_kgm2) @ hinge
     M = np.array([[m_total, m_zs], [m_zs, m_ss]])
     vc, mr = vel["contact"][2], -vel["spring_len"]
     C = c_s * mr**2 * np.array([[0.0, 0.0], [0.0, 1.0]]) + c_t * np.array([[1.0, vc], [vc, vc * vc]])
@@ -178,7 +178,7 @@ def settled_quarter_car(builtin, c: str) -> dict:
         i = model.body(f"strut_rod_{c}").id
         rod = {"mass": model.body_mass[i], "ipos_mm": model.body_ipos[i] * 1e3, "inertia": model.body_inertia[i]}
         assert abs(rod["mass"] + model.body_mass[model.body(f"carrier_{c}").id]
-                   - builtin.axle("front").masses["carrier_kg"]) < 1e-9
+                   - builtin.axle("front").masses.carrier_kg) < 1e-9
     return {"corner": c, "model": model, "data": data, "info": info, "lin": two_dof_model(builtin, info, rod)}
 
 

@@ -382,7 +382,7 @@ def test_a_large_tyre_runs_on_the_builtin_car_with_its_belt_inertia_held_to_the_
         vehicle_check.check(car)
     for axle in ("front", "rear"):
         t = car.axle(axle).tyre
-        want = float(f"{0.6 * car.axle(axle).masses['wheel_inertia_kgm2'][1]:.4g}")
+        want = float(f"{0.6 * car.axle(axle).masses.wheel_inertia_kgm2[1]:.4g}")
         assert t.estimated["BELT_IYY"] == want == t.tir["INERTIA"]["BELT_IYY"]
         assert MBELT * (0.804 * 0.44) ** 2 > want
 

@@ -169,23 +169,6 @@ class Group:
     definition: str = ""
 
 
-# Paper Tables 10 and 11 (new DPs), with the FR each is paired with in Eqs. 7 and 8.
-PAPER_GROUPS: dict[str, tuple[Group, ...]] = {
-    "mcpherson": (
-        Group("DP1'", (3, 6), fr=1, definition="Z of the tie rod (both ends)"),
-        Group("DP2'", (20,), fr=2, definition="Y of the strut top mount"),
-        Group("DP3'", (12, 15), fr=3, definition="Z of the lower-arm front and rear bushes"),
-        Group("DP4'", (8, 9), fr=4, definition="Y, Z of the lower ball joint"),
-        Group("DP5'", (7, 19), fr=5, definition="X of the ball joint and of the strut top"),
-    ),
-    "five_link": (
-        Group("DP1'", (3, 6), fr=1, definition="Z of the tie rod (both ends)"),
-        Group("DP2'", (21, 24), fr=2, definition="Z of the upper lateral link (both ends)"),
-        Group("DP3'", (27, 15), fr=3, definition="Z of the upper and lower trailing links at the wheel"),
-    ),
-}
-
-
 def dp_number(label: str) -> int:
     m = re.match(r"DP(\d+)\b", label)
     if not m:
@@ -406,17 +389,8 @@ def design_order(dm: DesignMatrix, ordering: Ordering | None = None) -> DesignOr
     return DesignOrder(tuple((dm.frs[i], dm.dps[j]) for i, j in zip(ordering.rows, ordering.cols)), ordering)
 
 
-# Paper Table 12, by FR number.
-PAPER_ORDER: dict[str, tuple[int, ...]] = {"mcpherson": (5, 4, 3, 2, 1), "five_link": (2, 3, 1)}
-
-
-def paper_order_labels(template_name: str, frs: tuple[str, ...]) -> tuple[str, ...]:
-    return tuple(frs[k - 1] for k in PAPER_ORDER.get(template_name, ()))
-
-
 __all__ = [
     "STRONG", "NORMAL", "Classification", "classify", "dominant_dps", "MatrixType", "matrix_type",
-    "coupling_pattern", "Group", "PAPER_GROUPS", "Grouping", "resolve_groups", "dominant_groups",
+    "coupling_pattern", "Group", "Grouping", "resolve_groups", "dominant_groups",
     "parse_groups", "Ordering", "upper_measure", "best_ordering", "DesignOrder", "design_order",
-    "PAPER_ORDER", "paper_order_labels",
 ]

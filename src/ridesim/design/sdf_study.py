@@ -19,16 +19,16 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ridesim.design.axiomatic import (NORMAL, PAPER_GROUPS, PAPER_ORDER, STRONG, Classification, DesignOrder, Group,
-                               Grouping, MatrixType, Ordering, best_ordering, classify, coupling_pattern,
-                               design_order, dominant_dps, dominant_groups, matrix_type, paper_order_labels,
-                               parse_groups, resolve_groups, upper_measure)
+from ridesim.design.axiomatic import (NORMAL, STRONG, Classification, DesignOrder, Group, Grouping, MatrixType,
+                               Ordering, best_ordering, classify, coupling_pattern, design_order, dominant_dps,
+                               dominant_groups, matrix_type, parse_groups, resolve_groups, upper_measure)
 from ridesim.design.matrix import (CONVERGENCE_STEPS_MM, DEFAULT_STEP_MM, DP, DesignMatrix, SdfSensitivity,
                                    StepCheck, axle_dps, fd_design_matrix, ift_design_matrix,
                                    relative_difference, sdf_design_matrix, sdf_sensitivities, step_convergence)
 from ridesim.design.sequential import (DEFAULT_LIMIT_MM, DesignProblem, Evaluation, LinearProblem, SdfProblem,
                                        SequentialResult, Step, problem_matrix, sequential_design)
 from ridesim.errors import UserError
+from ridesim.templates import Template
 from ridesim.vehicle.reader import Axle, Vehicle
 
 GROUP_PRESETS = ("paper", "dominant", "all")
@@ -55,20 +55,30 @@ class Study:
     groups: str = "paper"  # how the new DPs were chosen (preset name or spec)
 
 
+def paper_groups(template: Template) -> tuple[Group, ...]:
+    """The paper's new DPs for a template (Tables 10, 11); () where the paper gives none."""
+    return tuple(Group(g.name, g.members, fr=g.fr, definition=g.definition) for g in template.paper_groups)
+
+
+def paper_order_labels(template: Template, frs: tuple[str, ...]) -> tuple[str, ...]:
+    """The paper's design order (Table 12) as FR labels; () where the paper gives none."""
+    return tuple(frs[k - 1] for k in template.paper_order)
+
+
 def default_groups(spec: str, axle: Axle) -> str:
     """'default' -> 'paper' where the paper gives new DPs for the axle's template, else
     'dominant'; any other spec as it is."""
     if spec != "default":
         return spec
-    return "paper" if axle.template.name in PAPER_GROUPS else "dominant"
+    return "paper" if axle.template.paper_groups else "dominant"
 
 
 def groups_for(spec: str, axle: Axle, dm: DesignMatrix) -> tuple[Group, ...]:
     """'paper' (Tables 10/11), 'dominant' (one DP per FR), 'all' (every base DP), or a spec."""
     if spec == "paper":
-        if axle.template.name not in PAPER_GROUPS:
+        if not axle.template.paper_groups:
             raise UserError(f"--groups paper: the paper gives no new DPs for a {axle.template.title}")
-        return PAPER_GROUPS[axle.template.name]
+        return paper_groups(axle.template)
     if spec == "dominant":
         return dominant_groups(dm)
     if spec == "all":
@@ -99,7 +109,7 @@ def sdf_study(axle: Axle, groups: str = "paper", strategy: str = "simultaneous",
     new_axle = problem.axle_at(result.final.x)
     return Study(axle.position, axle.template.name, dm, classify(dm, strong, normal), matrix_type(dm, strong, normal),
                  dominant_dps(dm, strong), grouping, grouped, matrix_type(grouped, strong, normal), ordering, order,
-                 paper_order_labels(axle.template.name, dm.frs), result, new_axle, groups)
+                 paper_order_labels(axle.template, dm.frs), result, new_axle, groups)
 
 
 def designed_vehicle(vehicle: Vehicle, study: Study) -> Vehicle:
@@ -139,9 +149,8 @@ __all__ = [
     "CONVERGENCE_STEPS_MM",
     # axiomatic reading
     "STRONG", "NORMAL", "Classification", "classify", "MatrixType", "matrix_type", "coupling_pattern",
-    "dominant_dps", "Group", "Grouping", "PAPER_GROUPS", "resolve_groups", "dominant_groups", "parse_groups",
-    "Ordering", "best_ordering", "upper_measure", "DesignOrder", "design_order", "PAPER_ORDER",
-    "paper_order_labels",
+    "dominant_dps", "Group", "Grouping", "paper_groups", "resolve_groups", "dominant_groups", "parse_groups",
+    "Ordering", "best_ordering", "upper_measure", "DesignOrder", "design_order", "paper_order_labels",
     # sequential design
     "DesignProblem", "Evaluation", "SdfProblem", "LinearProblem", "problem_matrix", "sequential_design",
     "SequentialResult", "Step", "DEFAULT_LIMIT_MM",

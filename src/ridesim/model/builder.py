@@ -289,85 +289,91 @@ class _Builder:
         return si(mirror(axle.hardpoints[name], sign))
 
     def corner(self, mount, c: str, axle: Axle, sign: float) -> None:
-        """One corner under its mount body, by the axle's suspension template."""
-        builders = {"mcpherson": self._mcpherson, "five_link": self._five_link,
-                    "double_wishbone": self._double_wishbone}
-        if axle.template.name not in builders:
-            raise ValueError(f"no MJCF builder for suspension {axle.template.name!r}")
-        builders[axle.template.name](mount, c, axle, sign)
-
-    def _mcpherson(self, mount, c: str, axle: Axle, sign: float):
-        m = axle.masses
+        """One corner under its mount body, from the axle's template joints: the strut (SC) and
+        its carrier, else the carrier on the first arm's ball joint or free; each SR arm a body on
+        a hinge, joined to the carrier by a ball unless it carries it; each SS link a tendon held
+        at its length; the spring/damper on the strut's slide or as a tendon; the wheel."""
+        tpl = axle.template
         mount_o = si(self._lump_pos(mount))
-        top, low = self._hp(axle, "strut_top", sign), self._hp(axle, "strut_lower", sign)
         wc = self._hp(axle, "wheel_centre", sign)
+        car = self._strut(mount, c, axle, sign, mount_o, wc) if tpl.strut is not None else None
+        arms = {j.name: self._arm(mount, c, axle, sign, j, mount_o) for j in tpl.arms}
+        on_arm = car is None and bool(arms)  # the carrier hangs on the first arm's ball
+        if car is None:
+            car = self._carrier_on_arm(c, axle, wc, arms) if on_arm else self._free_carrier(mount, c, axle, mount_o, wc)
+        for j in tpl.arms[1:] if on_arm else tpl.arms:
+            arm, foot, ball = arms[j.name]
+            self._ball_joint(arm, car, j.points[0], c, ball, foot, wc)
+        for j in tpl.links:
+            self._link(mount, car, c, j, axle, sign, mount_o, wc)
+        if not tpl.spring_on_strut:
+            on = tpl.hardpoint(tpl.spring_points[0]).attach
+            body, origin = (car, wc) if on == "carrier" else arms[on][:2]
+            self._spring_tendon(body, origin, mount, mount_o, c, axle, sign)
+        self._wheel_and_tyre(car, c, axle, sign, wc)
+
+    def _strut(self, mount, c: str, axle: Axle, sign: float, mount_o: np.ndarray, wc: np.ndarray):
+        """SC strut: ``<strut>_rod_<c>`` on a ball joint at the top mount (its bushing slides in front)
+        carrying ``carrier_<c>`` on a slide ``<strut>_<c>`` along the strut axis (with the spring and
+        damper when the template's spring acts along the strut). Returns the carrier."""
+        j, m = axle.template.strut, axle.masses
+        low, top = self._hp(axle, j.points[0], sign), self._hp(axle, j.points[1], sign)
         axis = (top - low) / np.linalg.norm(top - low)
-        rod = mount.add_body(name=f"strut_rod_{c}", pos=top - mount_o)
-        if "strut_top" in axle.bushings:
-            elements.bushing_slides(rod, "strut_top", c, axle.bushings["strut_top"])
-        rod.add_joint(name=f"strut_top_{c}", type=mujoco.mjtJoint.mjJNT_BALL)
-        rod_mass = STRUT_ROD_FRACTION * m["carrier_kg"]
+        rod = mount.add_body(name=f"{j.name}_rod_{c}", pos=top - mount_o)
+        if j.points[1] in axle.bushings:
+            elements.bushing_slides(rod, j.points[1], c, axle.bushings[j.points[1]])
+        rod.add_joint(name=f"{j.points[1]}_{c}", type=mujoco.mjtJoint.mjJNT_BALL)
+        rod_mass = STRUT_ROD_FRACTION * m.carrier_kg
         rod.explicitinertial = True
         rod.mass, rod.ipos, rod.inertia = rod_mass, -0.15 * axis, [0.01, 0.01, 0.002]
         rod.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=np.concatenate([[0, 0, 0], -0.25 * axis]),
                      size=[0.012, 0, 0], rgba=[0.8, 0.8, 0.85, 1], contype=0, conaffinity=0, group=1)
         car = rod.add_body(name=f"carrier_{c}", pos=wc - top)
-        slide = car.add_joint(name=f"strut_{c}", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=axis, pos=low - wc)
-        spring = axle.spring
-        slide.stiffness = [si_rate(spring.rate_n_per_mm), 0.0, 0.0]
-        slide.damping = [spring.damping_ns_per_m, 0.0, 0.0]
-        ref0, per_n = spring_reference(axle, sign)
-        slide.springref = ref0 + per_n * self.preloads.spring_n.get(c, 0.0)
-        elements.line_elements(self.spec, c, axle, (mujoco.mjtTrn.mjTRN_JOINT, f"strut_{c}", -1.0),
-                               float(np.linalg.norm(top - low)))
-        self._carrier_inertial(car, (1.0 - STRUT_ROD_FRACTION) * m["carrier_kg"], m["carrier_inertia_kgm2"])
+        slide = car.add_joint(name=f"{j.name}_{c}", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=axis, pos=low - wc)
+        if axle.template.spring_on_strut:
+            slide.stiffness = [si_rate(axle.spring.rate_n_per_mm), 0.0, 0.0]
+            slide.damping = [axle.spring.damping_ns_per_m, 0.0, 0.0]
+            ref0, per_n = spring_reference(axle, sign)
+            slide.springref = ref0 + per_n * self.preloads.spring_n.get(c, 0.0)
+            elements.line_elements(self.spec, c, axle, (mujoco.mjtTrn.mjTRN_JOINT, f"{j.name}_{c}", -1.0),
+                                   float(np.linalg.norm(top - low)))
+        self._carrier_inertial(car, (1.0 - STRUT_ROD_FRACTION) * m.carrier_kg, m.carrier_inertia_kgm2)
         car.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=np.concatenate([low - wc, low - wc + 0.3 * axis]),
                      size=[0.025, 0, 0], rgba=[0.3, 0.3, 0.35, 1], contype=0, conaffinity=0, group=1)
-        if self.video:  # a video's model: the coil spring, seat to top mount (no stiffness: drawn only)
+        if self.video and axle.template.spring_on_strut:  # the coil spring, seat to top mount (drawn only)
             self._site(car, f"coil_seat_{c}", low + STRUT_SEAT_FRACTION * (top - low), wc)
             self._site(rod, f"coil_top_{c}", top, top)
             coil = self.spec.add_tendon(name=f"coil_{c}", width=0.04, rgba=SPRING_RGBA)
             coil.wrap_site(f"coil_seat_{c}")
             coil.wrap_site(f"coil_top_{c}")
-        # lower arm: hinge on the bush axis, ball joint to the carrier
-        a, b = self._hp(axle, "lower_arm_front", sign), self._hp(axle, "lower_arm_rear", sign)
-        ball = self._hp(axle, "lower_ball_joint", sign)
-        h = (b - a) / np.linalg.norm(b - a)
-        foot = a + h * np.dot(ball - a, h)
-        arm = mount.add_body(name=f"lower_arm_{c}", pos=foot - mount_o)
-        bush = axle.bushings.get("lower_arm")
-        if bush is not None:
-            elements.bushing_slides(arm, "lower_arm", c, bush)
-        arm.add_joint(name=f"lower_arm_{c}", type=mujoco.mjtJoint.mjJNT_HINGE, axis=h)
-        if bush is not None:
-            elements.bushing_cone(arm, "lower_arm", c, bush, h, ball - foot)
-        arm.explicitinertial = True
-        arm.mass, arm.ipos, arm.inertia = m["lower_arm_kg"], 0.5 * (ball - foot), m["lower_arm_inertia_kgm2"]
-        for p in (a, b):
-            arm.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=np.concatenate([p - foot, ball - foot]),
-                         size=[0.012, 0, 0], rgba=LINK_RGBA, contype=0, conaffinity=0, group=1)
-        self._ball_joint(arm, car, "lower_ball_joint", c, ball, foot, wc)
-        self._link(mount, car, c, "tie_rod", axle, sign, mount_o, wc)
-        self._wheel_and_tyre(car, c, axle, sign, wc)
+        return car
 
-    def _five_link(self, mount, c: str, axle: Axle, sign: float):
-        m = axle.masses
-        mount_o = si(self._lump_pos(mount))
-        wc = self._hp(axle, "wheel_centre", sign)
+    def _carrier_on_arm(self, c: str, axle: Axle, wc: np.ndarray, arms: dict):
+        """``carrier_<c>`` on the first arm, on a ball joint at that arm's ball; drawn from that
+        ball to the other arms' balls. Returns the carrier."""
+        j = axle.template.arms[0]
+        arm, foot, ball = arms[j.name]
+        car = arm.add_body(name=f"carrier_{c}", pos=wc - foot)
+        car.add_joint(name=f"{j.points[0]}_{c}", type=mujoco.mjtJoint.mjJNT_BALL, pos=ball - wc)
+        self._carrier_inertial(car, axle.masses.carrier_kg, axle.masses.carrier_inertia_kgm2)
+        for _, _, other in list(arms.values())[1:]:
+            car.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=np.concatenate([ball - wc, other - wc]),
+                         size=[0.02, 0, 0], rgba=[0.3, 0.3, 0.35, 1], contype=0, conaffinity=0, group=1)
+        return car
+
+    def _free_carrier(self, mount, c: str, axle: Axle, mount_o: np.ndarray, wc: np.ndarray):
+        """``carrier_<c>`` on three slides and a ball (the links alone hold it). Returns it."""
         car = mount.add_body(name=f"carrier_{c}", pos=wc - mount_o)
         for k, ax in enumerate(np.eye(3)):
             car.add_joint(name=f"carrier_{'xyz'[k]}_{c}", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=ax)
         car.add_joint(name=f"carrier_rot_{c}", type=mujoco.mjtJoint.mjJNT_BALL)
-        self._carrier_inertial(car, m["carrier_kg"], m["carrier_inertia_kgm2"])
-        for j in axle.template.joints:
-            self._link(mount, car, c, j.name, axle, sign, mount_o, wc)
-        self._spring_tendon(car, wc, mount, mount_o, c, axle, sign)
-        self._wheel_and_tyre(car, c, axle, sign, wc)
+        self._carrier_inertial(car, axle.masses.carrier_kg, axle.masses.carrier_inertia_kgm2)
+        return car
 
     def _spring_tendon(self, body, body_o, mount, mount_o, c: str, axle: Axle, sign: float):
         """Coil-over as a spatial tendon ``spring_<c>`` from ``body`` (origin ``body_o``, m) to the
         mount between the template's spring points, preloaded, with the axle's force elements."""
-        lo, up = self._hp(axle, "spring_lower", sign), self._hp(axle, "spring_upper", sign)
+        lo, up = (self._hp(axle, p, sign) for p in axle.template.spring_points)
         self._site(body, f"spring_lower_{c}", lo, body_o)
         self._site(mount, f"spring_upper_{c}", up, mount_o)
         t = self.spec.add_tendon(name=f"spring_{c}", width=0.02, rgba=SPRING_RGBA)
@@ -381,11 +387,11 @@ class _Builder:
         t.springlength = [free, free]
         elements.line_elements(self.spec, c, axle, (mujoco.mjtTrn.mjTRN_TENDON, f"spring_{c}", 1.0), 0.0)
 
-    def _arm(self, mount, c: str, axle: Axle, sign: float, name: str, mount_o: np.ndarray):
-        """SR arm as a body on a hinge along its bush axis (origin: the ball's foot on the axis)."""
-        m = axle.masses
-        a, b = self._hp(axle, f"{name}_front", sign), self._hp(axle, f"{name}_rear", sign)
-        ball = self._hp(axle, f"{name.removesuffix('_arm')}_ball_joint", sign)
+    def _arm(self, mount, c: str, axle: Axle, sign: float, joint, mount_o: np.ndarray):
+        """SR arm ``<joint>_<c>`` on a hinge along its bush axis (origin: the ball's foot on the axis,
+        its bushing's slides and cone around the hinge). Returns (body, foot, ball), m."""
+        name, part = joint.name, axle.masses.arms[joint.name]
+        ball, a, b = (self._hp(axle, p, sign) for p in joint.points)
         h = (b - a) / np.linalg.norm(b - a)
         foot = a + h * np.dot(ball - a, h)
         arm = mount.add_body(name=f"{name}_{c}", pos=foot - mount_o)
@@ -396,27 +402,11 @@ class _Builder:
         if bush is not None:
             elements.bushing_cone(arm, name, c, bush, h, ball - foot)
         arm.explicitinertial = True
-        arm.mass, arm.ipos, arm.inertia = m[f"{name}_kg"], 0.5 * (ball - foot), m[f"{name}_inertia_kgm2"]
+        arm.mass, arm.ipos, arm.inertia = part.kg, 0.5 * (ball - foot), part.inertia_kgm2
         for p in (a, b):
             arm.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=np.concatenate([p - foot, ball - foot]),
                          size=[0.012, 0, 0], rgba=LINK_RGBA, contype=0, conaffinity=0, group=1)
         return arm, foot, ball
-
-    def _double_wishbone(self, mount, c: str, axle: Axle, sign: float):
-        m = axle.masses
-        mount_o = si(self._lump_pos(mount))
-        wc = self._hp(axle, "wheel_centre", sign)
-        lower, lower_foot, lbj = self._arm(mount, c, axle, sign, "lower_arm", mount_o)
-        upper, upper_foot, ubj = self._arm(mount, c, axle, sign, "upper_arm", mount_o)
-        car = lower.add_body(name=f"carrier_{c}", pos=wc - lower_foot)
-        car.add_joint(name=f"lower_ball_joint_{c}", type=mujoco.mjtJoint.mjJNT_BALL, pos=lbj - wc)
-        self._carrier_inertial(car, m["carrier_kg"], m["carrier_inertia_kgm2"])
-        car.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=np.concatenate([lbj - wc, ubj - wc]),
-                     size=[0.02, 0, 0], rgba=[0.3, 0.3, 0.35, 1], contype=0, conaffinity=0, group=1)
-        self._ball_joint(upper, car, "upper_ball_joint", c, ubj, upper_foot, wc)
-        self._link(mount, car, c, "tie_rod", axle, sign, mount_o, wc)
-        self._spring_tendon(lower, lower_foot, mount, mount_o, c, axle, sign)
-        self._wheel_and_tyre(car, c, axle, sign, wc)
 
     def _anti_roll_bar(self, axle_name: str):
         """Both levers of an axle's bar, their drop links and the torsion tendon."""
@@ -467,14 +457,15 @@ class _Builder:
                                     objtype=mujoco.mjtObj.mjOBJ_SITE, name1=f"{joint}_arm_{c}", name2=f"{joint}_{c}")
         eq.solref, eq.solimp = EQ_SOLREF, EQ_SOLIMP
 
-    def _link(self, mount, car, c: str, name: str, axle: Axle, sign: float, mount_o, wc):
-        """SS link: spatial tendon between body and carrier sites, held at its length."""
-        inner, outer = self._hp(axle, f"{name}_inner", sign), self._hp(axle, f"{name}_outer", sign)
-        self._site(mount, f"{name}_inner_{c}", inner, mount_o)
-        self._site(car, f"{name}_outer_{c}", outer, wc)
+    def _link(self, mount, car, c: str, joint, axle: Axle, sign: float, mount_o, wc):
+        """SS link ``<joint>_<c>``: spatial tendon between body and carrier sites, held at its length."""
+        name, (p_out, p_in) = joint.name, joint.points
+        inner, outer = self._hp(axle, p_in, sign), self._hp(axle, p_out, sign)
+        self._site(mount, f"{p_in}_{c}", inner, mount_o)
+        self._site(car, f"{p_out}_{c}", outer, wc)
         t = self.spec.add_tendon(name=f"{name}_{c}", width=0.008, rgba=LINK_RGBA)
-        t.wrap_site(f"{name}_inner_{c}")
-        t.wrap_site(f"{name}_outer_{c}")
+        t.wrap_site(f"{p_in}_{c}")
+        t.wrap_site(f"{p_out}_{c}")
         if name in axle.bushings:  # elastic along the link instead of held at its length
             elements.elastic_link(t, axle.bushings[name], inner, outer)
             return
@@ -492,8 +483,8 @@ class _Builder:
         wheel = car.add_body(name=f"wheel_{c}")
         wheel.add_joint(name=f"wheel_spin_{c}", type=mujoco.mjtJoint.mjJNT_HINGE, axis=a)
         wheel.explicitinertial = True
-        wheel.mass, wheel.ipos = axle.masses["wheel_kg"], [0.0, 0.0, 0.0]
-        wheel.inertia = axle.masses["wheel_inertia_kgm2"]
+        wheel.mass, wheel.ipos = axle.masses.wheel_kg, [0.0, 0.0, 0.0]
+        wheel.inertia = axle.masses.wheel_inertia_kgm2
         mesh_name = f"tyre_{axle.position}"
         if mesh_name not in [m.name for m in self.spec.meshes]:
             fname, data = meshes.tyre(si(axle.tyre.free_radius_mm), si(axle.tyre.width_mm))
@@ -531,7 +522,7 @@ class _Builder:
     def _rigid_ring(self, car, wheel, c: str, axle: Axle, sign: float, a: np.ndarray):
         """rigid_ring: the rim keeps the wheel mass less the belt; ring, belt and patch (ring.py)."""
         rt = axle.tyre.ring()
-        mass, inertia = rt.rim(axle.masses["wheel_kg"], axle.masses["wheel_inertia_kgm2"])
+        mass, inertia = rt.rim(axle.masses.wheel_kg, axle.masses.wheel_inertia_kgm2)
         wheel.mass, wheel.inertia = mass, list(inertia)
         pos, quat = chassis_pose(self.v)
         rot = np.zeros(9)
@@ -634,13 +625,21 @@ def timestep(vehicle: Vehicle) -> float:
 
 def spring_reference(axle: Axle, sign: float) -> tuple[float, float]:
     """(ref0, per_n): the linear spring's reference (m) is ref0 + per_n x the preload (N,
-    compression) at design; the McPherson strut slide's springref, else the spring tendon's free
-    length. The builder and the statics both set it so (bitwise the same model)."""
+    compression) at design; the strut slide's springref (a spring along the strut), else the
+    spring tendon's free length. The builder and the statics both set it so (bitwise the same model)."""
     k = si_rate(axle.spring.rate_n_per_mm)
-    if axle.template.name == "mcpherson":
+    if axle.template.spring_on_strut:
         return 0.0, -1.0 / k
-    lo, up = (si(mirror(axle.hardpoints[p], sign)) for p in ("spring_lower", "spring_upper"))
+    lo, up = (si(mirror(axle.hardpoints[p], sign)) for p in axle.template.spring_points)
     return float(np.linalg.norm(up - lo)), 1.0 / k
+
+
+def spring_element(axle: Axle, c: str) -> tuple[mujoco.mjtObj, str]:
+    """The joint or tendon of corner ``c`` whose spring reference holds the preload: the strut's
+    slide (a spring along the strut) or the spring tendon."""
+    if axle.template.spring_on_strut:
+        return mujoco.mjtObj.mjOBJ_JOINT, f"{axle.template.strut.name}_{c}"
+    return mujoco.mjtObj.mjOBJ_TENDON, f"spring_{c}"
 
 
 def static_load(vehicle: Vehicle, axle_name: str, side: str = "left") -> float:

@@ -40,8 +40,7 @@ class StaticsError(UserError):
 
 
 def unsprung_kg(vehicle: Vehicle, axle_name: str) -> float:
-    m = vehicle.axle(axle_name).masses
-    return m["carrier_kg"] + m["wheel_kg"] + m.get("lower_arm_kg", 0.0) + m.get("upper_arm_kg", 0.0)
+    return vehicle.axle(axle_name).masses.unsprung_kg
 
 
 def design_motion_ratio(axle) -> float:
@@ -119,12 +118,13 @@ def first_estimate(vehicle: Vehicle) -> builder.Preloads:
     return out
 
 
-def _spring_slot(model: mujoco.MjModel, corner: str, suspension: str):
+def _spring_slot(model: mujoco.MjModel, corner: str, axle):
     """(kind, index) of the spring element whose reference holds the preload."""
-    if suspension == "mcpherson":
-        j = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, f"strut_{corner}")
-        return "joint", model.jnt_qposadr[j]
-    return "tendon", mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_TENDON, f"spring_{corner}")
+    obj, name = builder.spring_element(axle, corner)
+    i = mujoco.mj_name2id(model, obj, name)
+    if obj == mujoco.mjtObj.mjOBJ_JOINT:
+        return "joint", model.jnt_qposadr[i]
+    return "tendon", i
 
 
 def strokes_mm(model: mujoco.MjModel, data: mujoco.MjData, vehicle: Vehicle) -> dict[str, float]:
@@ -168,7 +168,7 @@ class _Statics:
         self.v, self.model = vehicle, model
         self.data = mujoco.MjData(model)
         self.corners = [c for c, a, _ in builder.CORNERS if vehicle.axle(a).spring.preload_n is None]
-        self.slots = {c: _spring_slot(model, c, vehicle.axle(a).template.name) for c, a, _ in builder.CORNERS}
+        self.slots = {c: _spring_slot(model, c, vehicle.axle(a)) for c, a, _ in builder.CORNERS}
         self.rate = np.array([si_rate(vehicle.axle(a).spring.rate_n_per_mm) for c, a, _ in builder.CORNERS
                               if c in self.corners])
         self.preloads = dict(preloads.spring_n)

@@ -64,7 +64,7 @@ def build(vehicle: Vehicle, axle_name: str, speed_mps: float = builder.DESIGN_SP
     carrier.explicitinertial = True
     carrier.mass, carrier.inertia = AXLE_KG, [1.0, 1.0, 1.0]
     carrier.add_site(name="axle_centre", size=[0.01] * 3)
-    mass, inertia = rt.rim(axle.masses["wheel_kg"], axle.masses["wheel_inertia_kgm2"])
+    mass, inertia = rt.rim(axle.masses.wheel_kg, axle.masses.wheel_inertia_kgm2)
     wheel = carrier.add_body(name="wheel")
     a = np.array([0.0, 1.0, 0.0])
     wheel.add_joint(name="wheel_spin_rig", type=mujoco.mjtJoint.mjJNT_HINGE, axis=a)

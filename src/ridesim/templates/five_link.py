@@ -5,7 +5,7 @@ lower trailing, upper lateral (UF) and upper trailing (UR). The paper's 27 DPs l
 the tenth hardpoint (upper trailing, body side). The spring/damper is not in the paper:
 it acts between a carrier point and a body point that the vehicle file states.
 """
-from ridesim.templates.base import Hardpoint, Joint, Template
+from ridesim.templates.base import Hardpoint, Joint, NewDP, Template
 
 _LINKS = (
     ("tie_rod", "tie rod (toe link)"),
@@ -35,4 +35,10 @@ TEMPLATE = Template(
     spring_points=("spring_lower", "spring_upper"),
     steering_axis=None,
     paper_dp_points=9,
+    paper_groups=(  # Table 11
+        NewDP("DP1'", (3, 6), 1, "Z of the tie rod (both ends)"),
+        NewDP("DP2'", (21, 24), 2, "Z of the upper lateral link (both ends)"),
+        NewDP("DP3'", (27, 15), 3, "Z of the upper and lower trailing links at the wheel"),
+    ),
+    paper_order=(2, 3, 1),  # Table 12
 )

@@ -3,9 +3,9 @@
 Carrier = knuckle with the strut tube. Tie rod: SS link to a fixed rack (non-steered
 study). Lower arm: SR (ball joint on the knuckle, bush axis on the body). Strut: SC/CU
 (the knuckle's strut axis slides through the top mount). Steering axis: lower ball
-joint to strut top mount.
+joint to strut top mount. The spring and damper act along the strut.
 """
-from ridesim.templates.base import Hardpoint, Joint, Template
+from ridesim.templates.base import Hardpoint, Joint, NewDP, Template
 
 TEMPLATE = Template(
     name="mcpherson",
@@ -28,4 +28,12 @@ TEMPLATE = Template(
     spring_points=("strut_lower", "strut_top"),
     steering_axis=("lower_ball_joint", "strut_top"),
     paper_dp_points=7,
+    paper_groups=(  # Table 10
+        NewDP("DP1'", (3, 6), 1, "Z of the tie rod (both ends)"),
+        NewDP("DP2'", (20,), 2, "Y of the strut top mount"),
+        NewDP("DP3'", (12, 15), 3, "Z of the lower-arm front and rear bushes"),
+        NewDP("DP4'", (8, 9), 4, "Y, Z of the lower ball joint"),
+        NewDP("DP5'", (7, 19), 5, "X of the ball joint and of the strut top"),
+    ),
+    paper_order=(5, 4, 3, 2, 1),  # Table 12
 )

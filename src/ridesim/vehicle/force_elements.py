@@ -17,8 +17,8 @@ Conventions (all on the spring/damper line of the template's ``spring_points``):
   the stop touches (bump: at +clearance, rebound: at -clearance), and
   ``force_table_n = [[penetration_mm, force_n], ...]`` from [0, 0]: the stop's own
   deflection along the damper line against its force, both increasing.
-- ``bushings.<joint>``: linear stiffness and damping of a body-side joint (see ``JOINTS``);
-  absent = rigid.
+- ``bushings.<joint>``: linear stiffness and damping of a body-side joint (the template's
+  ``bushing_joints``: an arm's pivot, the strut top mount, a link); absent = rigid.
 Beyond its last points a table continues along its end segments (linear extrapolation).
 """
 from __future__ import annotations
@@ -33,16 +33,6 @@ MAX_VELOCITY_M_PER_S = 20.0  # a damper table beyond this is in the wrong unit (
 MAX_FORCE_N = 1e6
 MAX_BUSH_N_PER_MM = 1e6
 SLOPE_TOL = 1e-9  # relative change of slope below which a table point is not a knee
-
-# body-side joints that may take a bushing, per suspension template; "link": an SS link
-# (ball ends: only the stiffness along the link acts), "arm": an arm's pivot
-# (3 translations + the conical rotation), "mount": the strut top mount (3 translations)
-JOINTS: dict[str, dict[str, str]] = {
-    "mcpherson": {"lower_arm": "arm", "strut_top": "mount", "tie_rod": "link"},
-    "five_link": {name: "link" for name in
-                  ("tie_rod", "lower_lateral", "lower_trailing", "upper_lateral", "upper_trailing")},
-    "double_wishbone": {"lower_arm": "arm", "upper_arm": "arm", "tie_rod": "link"},
-}
 
 
 @dataclass(frozen=True)
@@ -273,8 +263,9 @@ def read_stop(rd, d: Any, path: str, travel_mm: tuple[float, ...], bump: bool) -
     return Stop(clearance, t)
 
 
-def read_bushings(rd, d: Any, path: str, template: str) -> dict[str, Bushing]:
-    joints = JOINTS[template]
+def read_bushings(rd, d: Any, path: str, joints: dict[str, str]) -> dict[str, Bushing]:
+    """The ``bushings`` table: ``joints`` = the template's body-side joint -> "arm" (translations
+    and the conical rotation), "mount" or "link" (translations only)."""
     rd.table(d, path, (), tuple(joints))
     out = {}
     for name, v in d.items():

@@ -23,7 +23,7 @@ from ridesim.errors import UserError
 from ridesim.kinematics.linkage import AssemblyError, Linkage
 from ridesim.vehicle.rigid_ring import RingTyre
 from ridesim.kinematics.sdf import SDF_NAMES, Corner, spin_axis_from_alignment
-from ridesim.templates import TEMPLATES, Template
+from ridesim.templates import TEMPLATES, Masses, Template
 
 BUILTIN_NAME = "paper-sedan"
 SENSOR_NAMES = ("driver", "floor", "steering", "vip", "passenger")
@@ -158,7 +158,7 @@ class Axle:
     static_toe_deg: float
     static_camber_deg: float
     dp_set: str
-    masses: dict[str, Any]
+    masses: Masses
     spring: Spring
     tyre: Tyre
     targets: Targets
@@ -259,7 +259,7 @@ class Vehicle:
                 "static_camber_deg": ax.static_camber_deg,
                 "dp_set": ax.dp_set,
                 "hardpoints": {k: list(v) for k, v in ax.hardpoints.items()},
-                "masses": _plain(ax.masses),
+                "masses": ax.masses.to_dict(),
                 "spring": spring,
                 "tyre": _tyre_dict(ax.tyre),
                 "targets": tg,
@@ -505,15 +505,6 @@ def _lumps(rd: _Reader, d: Any, path: str) -> tuple[dict[str, Any], ...]:
     return tuple(out)
 
 
-_MASS_KEYS = {
-    "mcpherson": ("carrier_kg", "wheel_kg", "lower_arm_kg", "carrier_inertia_kgm2", "wheel_inertia_kgm2",
-                  "lower_arm_inertia_kgm2"),
-    "five_link": ("carrier_kg", "wheel_kg", "carrier_inertia_kgm2", "wheel_inertia_kgm2"),
-    "double_wishbone": ("carrier_kg", "wheel_kg", "lower_arm_kg", "upper_arm_kg", "carrier_inertia_kgm2",
-                        "wheel_inertia_kgm2", "lower_arm_inertia_kgm2", "upper_arm_inertia_kgm2"),
-}
-
-
 def _axle(rd: _Reader, d: Any, path: str, position: str) -> Axle:
     rd.table(d, path, ("suspension", "hardpoints", "masses", "spring", "tyre", "targets"),
              ("static_toe_deg", "static_camber_deg", "dp_set", "damper", "bump_stop", "rebound_stop", "bushings",
@@ -530,19 +521,12 @@ def _axle(rd: _Reader, d: Any, path: str, position: str) -> Axle:
     toe = rd.number(d, "static_toe_deg", path) if "static_toe_deg" in d else 0.0
     camber = rd.number(d, "static_camber_deg", path) if "static_camber_deg" in d else 0.0
     dp_set = rd.choice(d, "dp_set", path, ("paper", "all")) if "dp_set" in d else "paper"
-    mk = _MASS_KEYS[kind]
-    m_doc = rd.table(d["masses"], f"{path}.masses", mk)
-    masses: dict[str, Any] = {}
-    for k in mk:
-        if k.endswith("_kgm2"):
-            masses[k] = rd.inertia(m_doc, k, f"{path}.masses")
-        else:
-            masses[k] = rd.number(m_doc, k, f"{path}.masses")
+    masses = tpl.read_masses(rd, d["masses"], f"{path}.masses")
     damper = fe.read_damper(rd, d["damper"], f"{path}.damper") if "damper" in d else None
     spring = _spring(rd, d["spring"], f"{path}.spring", tpl, hps, damper)
     tyre = _tyre(rd, d["tyre"], f"{path}.tyre", masses)
     if tyre.tir is not None:
-        tyre.ring().check(rd.origin, masses["wheel_kg"], masses["wheel_inertia_kgm2"], path)
+        tyre.ring().check(rd.origin, masses.wheel_kg, masses.wheel_inertia_kgm2, path)
     tp = f"{path}.tyre"
     design_r = hps["wheel_centre"][2] - hps["tyre_contact"][2]
     if not abs(tyre.free_radius_mm - design_r) <= 150.0:
@@ -554,7 +538,7 @@ def _axle(rd: _Reader, d: Any, path: str, position: str) -> Axle:
     targets = _targets(rd, d["targets"], f"{path}.targets", axle_frs(tpl, position))
     stops = {name: fe.read_stop(rd, d[name], f"{path}.{name}", targets.travel_mm, name == "bump_stop")
              for name in ("bump_stop", "rebound_stop") if name in d}
-    bushings = fe.read_bushings(rd, d["bushings"], f"{path}.bushings", kind) if "bushings" in d else {}
+    bushings = fe.read_bushings(rd, d["bushings"], f"{path}.bushings", tpl.bushing_joints) if "bushings" in d else {}
     bar = _anti_roll_bar(rd, d["anti_roll_bar"], f"{path}.anti_roll_bar", tpl) if "anti_roll_bar" in d else None
     return Axle(position, tpl, hps, toe, camber, dp_set, masses, spring, tyre, targets, damper,
                 stops.get("bump_stop"), stops.get("rebound_stop"), bushings, bar)
@@ -593,7 +577,7 @@ _TYRE_KEYS = {  # vehicle-file key -> (.tir section, key, factor to SI, bounds i
 }
 
 
-def _tyre(rd: _Reader, d: Any, path: str, masses: dict) -> Tyre:
+def _tyre(rd: _Reader, d: Any, path: str, masses: Masses) -> Tyre:
     """[tyre]: the model, an optional .tir property file and [tyre.tir] overrides, then the
     four vehicle-file numbers (which override the file's). An estimated BELT_IYY is held to
     BELT_IYY_SHARE of the wheel's spin inertia (``masses``: the axle's; the wheel includes the tyre)."""
@@ -649,7 +633,7 @@ def _tyre(rd: _Reader, d: Any, path: str, masses: dict) -> Tyre:
         raise VehicleError(f"{rd.origin}: {path}.model: 'rigid_ring' needs property_file (an MF-Tyre/MF-Swift .tir "
                            "file) or a [tyre.tir] table")
     if tir is not None and "BELT_IYY" in estimated:
-        cap = float(f"{BELT_IYY_SHARE * masses['wheel_inertia_kgm2'][1]:.4g}")
+        cap = float(f"{BELT_IYY_SHARE * masses.wheel_inertia_kgm2[1]:.4g}")
         if tir["INERTIA"]["BELT_IYY"] > cap:
             tir["INERTIA"]["BELT_IYY"] = estimated["BELT_IYY"] = cap
     tyre = Tyre(values["free_radius_mm"], values["stiffness_n_per_mm"], values["damping_ns_per_m"],
