@@ -7,16 +7,15 @@ Layout of the generated model (names fixed by the output contract of docs/conven
 - ``lump_<name>``: lumped masses on vertical slides ``flex_<name>`` coupled by the
   fixed tendons ``body_mode_<j>`` (see flexbody.py). Body-side hardpoints and the
   sensor sites ``sensor_<position>`` are on lumps.
-- McPherson corner: ``strut_rod_<c>`` (ball joint at the top mount) -> ``carrier_<c>``
-  (slide along the strut axis, carrying the coil spring and damper); ``lower_arm_<c>``
-  (hinge on the bush axis) joined to the carrier by a ball (connect equality at
-  sites); tie rod = spatial tendon held at its length by a tendon equality.
-- Five-link corner: ``carrier_<c>`` with 3 slides and a ball joint; five spatial-tendon
-  links with tendon equalities; spring/damper = a spatial tendon.
-- Double-wishbone corner: ``lower_arm_<c>`` (hinge on its bush axis) -> ``carrier_<c>``
-  (ball joint at the lower ball joint); ``upper_arm_<c>`` (hinge on its bush axis) joined
-  to the carrier by a ball (connect equality); tie rod / toe link a tendon equality; the
-  spring/damper a spatial tendon from the lower arm to the body.
+- A corner, read off its template's joints (no code per suspension type): a strut (SC)
+  is ``<strut>_rod_<c>`` (ball joint at the top mount) -> ``carrier_<c>`` (slide
+  ``<strut>_<c>`` along the strut axis, with the coil spring and damper when the spring
+  acts along the strut); each arm (SR) is ``<arm>_<c>`` on a hinge along its bush axis,
+  joined to the carrier by a ball (connect equality at sites), except that without a
+  strut the carrier hangs on the first arm's ball (a ball joint); with neither, the
+  carrier has 3 slides and a ball joint; each link (SS) is a spatial tendon held at its
+  length by a tendon equality; a spring not on a strut is the spatial tendon
+  ``spring_<c>`` from the carrier or an arm to the body.
 - Anti-roll bar (any axle that has one): ``arb_lever_<c>`` on a hinge along Y at the
   pivot on each side's mount, the drop link a tendon equality to the arm or carrier, and
   the bar's torsion the fixed tendon ``arb_<axle>`` = lever angle right - left, with the
@@ -55,7 +54,7 @@ SIDE_CAMERA = ((0.0, -4.7, 0.6), (0.0, 0.0, -0.15))
 THREE_QUARTER_CAMERA = ((-4.5, -4.5, 2.2), (0.0, 0.0, 0.0))
 LINK_RGBA = [0.2, 0.45, 0.85, 1]
 SPRING_RGBA = [0.9, 0.6, 0.1, 1]
-STRUT_SEAT_FRACTION = 0.3  # McPherson: the coil's lower seat, this far from the strut's lower point to its top
+STRUT_SEAT_FRACTION = 0.3  # a spring on the strut: the coil's lower seat, this far from the strut's lower point to its top
 ARB_LEVER_KG = 0.8  # each anti-roll bar lever with its half of the bar (needs real mass)  # suspension links and arms: stand out against road and shell
 
 
