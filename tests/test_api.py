@@ -13,6 +13,7 @@ import pytest
 
 import ridesim
 from ridesim.ride import metrics
+from ridesim.ride.result import RunResult
 
 
 @pytest.fixture(scope="module")
@@ -49,9 +50,10 @@ def test_run_arrays_are_the_saved_run_and_metrics_recompute_from_them(run, tmp_p
     for p in ridesim.POSITIONS:
         assert a[f"acc_{p}"].shape == (n, 3)
     assert {f"tyre_load_{c}" for c in ("fl", "fr", "rl", "rr")} <= set(a)
-    # the run's own RunResult and the arrays give the same RMSI, bit for bit
-    assert run.rmsi_mean() == run.result.rmsi_means()
-    assert run.rmsi_mean("x") == run.result.rmsi_means(axis=0)
+    # one result type: the API's run is the ride code's, and its column-index form is the same RMSI
+    assert isinstance(run, RunResult) and ridesim.Run is RunResult
+    assert run.rmsi_mean() == run.rmsi_means() and run.rmsi_mean("x") == run.rmsi_means(axis=0)
+    assert np.array_equal(run.acc("vip", "z"), run.acc["vip"][:, 2])
     # a saved run reloads to the same arrays and metrics (what `ridesim simulate -o` writes)
     back = ridesim.load_run(run.save(tmp_path / "r.npz"))
     assert set(back.arrays) == set(a) and all(np.array_equal(back.arrays[k], a[k]) for k in a)
@@ -67,6 +69,21 @@ def test_run_arrays_are_the_saved_run_and_metrics_recompute_from_them(run, tmp_p
     keep = (t[i] >= inner[0] - 1e-12) & (t[i] <= inner[1] + 1e-12)
     assert rmsi_t[keep].mean() == pytest.approx(metrics.rmsi_mean(t, z, window=inner), rel=2e-3)
     assert metrics.rmsi_mean(t, z, window=run.window) == run.rmsi_mean()["vip"]
+
+
+def test_simulate_json_is_the_runs_metrics(cli, tmp_path):
+    """`ridesim simulate --json` prints Run.metrics() of the run it saves, not figures of its own."""
+    r = cli("simulate", "--duration", "1.2", "-o", str(tmp_path / "r.npz"), "--json")
+    shown = json.loads(r.stdout)
+    saved = ridesim.load_run(tmp_path / "r.npz")
+    assert {k: shown[k] for k in saved.metrics()} == json.loads(json.dumps(saved.metrics()))
+    assert saved.spec["road"] == shown["road"] and np.isnan(saved.max_link_violation_m)
+
+
+def test_a_saved_run_with_a_foreign_array_is_refused(run, tmp_path):
+    np.savez(tmp_path / "x.npz", **run.arrays, extra=np.zeros(3))
+    with pytest.raises(ridesim.UserError, match="unknown array 'extra'"):
+        ridesim.load_run(tmp_path / "x.npz")
 
 
 def test_dataframe_has_every_time_history(run):

@@ -204,7 +204,7 @@ def test_lumped_body_round_trip_gives_the_lumped_cars_ride(builtin, tmp_path, ty
         assert abs(m.model_hz / m.fe_hz - 1) < 0.01 and m.mac >= 0.95
     fe_run = ride.simulate(v)
     lumped = ride.simulate(vehicle.load(lumped_path).with_tyre_model(tyre))
-    assert fe_run.spec.timestep_s == lumped.spec.timestep_s == builder.timestep(v)
+    assert fe_run.spec["timestep_s"] == lumped.spec["timestep_s"] == builder.timestep(v)
     want = lumped.rmsi_means()
     for p, val in fe_run.rmsi_means().items():
         assert abs(val / want[p] - 1) < 0.01, (p, val, want[p])
@@ -274,7 +274,7 @@ def test_fe_copies_of_the_examples_run_on_the_ring(tmp_path, example, step_s):
     lumped, fe = _lumped_as_fe(tmp_path, EXAMPLES / example, ring=True)
     spec = ride.RunSpec(timestep_s=step_s)
     a, b = ride.simulate(vehicle.load(fe), spec), ride.simulate(vehicle.load(lumped), spec)
-    assert a.spec.timestep_s == (step_s or builder.RING_TIMESTEP_S)
+    assert a.spec["timestep_s"] == (step_s or builder.RING_TIMESTEP_S)
     want = b.rmsi_means()
     for p, val in a.rmsi_means().items():
         assert abs(val / want[p] - 1) < 0.02, (p, val, want[p])

@@ -28,7 +28,7 @@ def fine_run(builtin):
 
 def test_the_default_step_is_the_rigid_ring_cars_own(default_run, builtin):
     prep, _, res = default_run
-    assert res.spec.timestep_s == builder.timestep(builtin) == builder.RING_TIMESTEP_S
+    assert res.spec["timestep_s"] == builder.timestep(builtin) == builder.RING_TIMESTEP_S
     assert prep.model.opt.timestep == builder.RING_TIMESTEP_S
 
 

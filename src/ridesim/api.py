@@ -10,26 +10,24 @@ Heavy modules (MuJoCo, pandas, matplotlib) are imported when a function needs th
 """
 from __future__ import annotations
 
-import json
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+from ridesim.ride.result import RunResult as Run
 
 if TYPE_CHECKING:  # pragma: no cover
     import pandas
 
     from ridesim.design.matrix import DesignMatrix
-    from ridesim.ride.run import RunResult
     from ridesim.roads.profiles import Road
     from ridesim.studies.parameter_study import Outcome
     from ridesim.vehicle.reader import Vehicle
 
 #: The five seat/floor/steering positions of a ride run (docs/conventions.md names).
 POSITIONS = ("driver", "floor", "steering", "vip", "passenger")
-_AXES = {"x": 0, "y": 1, "z": 2}
 
 
 # --- vehicles ----------------------------------------------------------------------------
@@ -134,97 +132,6 @@ def roll_stiffness(vehicle=None, axle: str = "front") -> dict[str, float]:
 
 
 # --- ride runs ---------------------------------------------------------------------------
-class Run:
-    """One ride run: the saved-run arrays, the metrics, and the time histories as a DataFrame.
-
-    ``arrays`` holds exactly what ``ridesim simulate -o run.npz`` saves
-    (docs/conventions.md): ``t`` (s), ``acc_<position>`` (N x 3, m/s^2, chassis axes, gravity
-    removed), ``window`` (s), and per corner (fl, fr, rl, rr) what the model records
-    (``acc_wheel_<c>``, ``tyre_load_<c>``, ``stroke_<c>`` ...). ``result`` is the
-    :class:`~ridesim.ride.run.RunResult` when the run was made here (None when loaded from a file).
-    """
-
-    def __init__(self, arrays: dict[str, np.ndarray], result: "RunResult | None" = None):
-        self.arrays = dict(arrays)
-        self.result = result
-        spec = self.arrays.get("spec_json")
-        self.spec: dict = json.loads(str(spec)) if spec is not None else {}
-
-    def __repr__(self) -> str:
-        s = self.spec
-        return (f"<ridesim.Run {s.get('road', '?')!r} at {s.get('speed_kph', '?')} km/h, "
-                f"{self.t.size} samples to {self.t[-1]:g} s>")
-
-    @property
-    def t(self) -> np.ndarray:
-        """Time of each sample (s)."""
-        return self.arrays["t"]
-
-    @property
-    def window(self) -> tuple[float, float]:
-        """Start and end (s) of the window the metrics are taken over."""
-        w = self.arrays["window"]
-        return float(w[0]), float(w[1])
-
-    def acc(self, position: str, axis: str = "z") -> np.ndarray:
-        """Acceleration (m/s^2) of a position along a chassis axis ('x' rearward, 'y' right, 'z' up)."""
-        return self.arrays[f"acc_{position}"][:, _AXES[axis]]
-
-    def rmsi_mean(self, axis: str = "z") -> dict[str, float]:
-        """Mean impulsive RMS (Eq. 10, dT = 0.04 s) over the window, per position (m/s^2)."""
-        from ridesim.ride import metrics
-
-        return {p: float(metrics.rmsi_mean(self.t, self.acc(p, axis), window=self.window)) for p in POSITIONS}
-
-    def comfort(self, weighting: str = "Wk") -> dict[str, dict]:
-        """ISO 2631-1 (a_w, VDV, MTVV, crest factor, comfort label) per position, Z axis."""
-        from ridesim.ride import metrics
-
-        return {p: metrics.summary(self.t, self.acc(p), weighting, window=self.window) for p in POSITIONS}
-
-    def metrics(self) -> dict[str, Any]:
-        """The figures of ``simulate --json``: rmsi_mean, rmsi_mean_x, iso2631_wk, window_s (m/s^2, s)."""
-        iso = self.comfort()
-        return {"rmsi_mean": self.rmsi_mean(), "rmsi_mean_x": self.rmsi_mean("x"),
-                "iso2631_wk": {p: {k: iso[p][k] for k in ("a_w", "vdv", "mtvv")} for p in iso},
-                "window_s": list(self.window), "units": "m/s^2"}
-
-    def to_dataframe(self) -> "pandas.DataFrame":
-        """Every time history as a column, indexed by t_s: N x 3 arrays as ``<name>_x/_y/_z``."""
-        import pandas as pd
-
-        n = self.t.size
-        cols: dict[str, np.ndarray] = {}
-        for name, a in self.arrays.items():
-            if name == "t" or a.ndim == 0 or a.shape[0] != n:
-                continue
-            if a.ndim == 1:
-                cols[name] = a
-            elif a.ndim == 2 and a.shape[1] == 3:
-                cols.update({f"{name}_{ax}": a[:, i] for ax, i in _AXES.items()})
-            else:
-                cols.update({f"{name}_{i}": a[:, i] for i in range(a.shape[1])})
-        return pd.DataFrame(cols, index=pd.Index(self.t, name="t_s"))
-
-    def save(self, path: str | Path) -> Path:
-        """Write the run as ``.npz`` (atomically), readable by :func:`load_run` and numpy."""
-        from ridesim.files import atomic_path
-
-        with atomic_path(path, suffix=".npz") as tmp:
-            with open(tmp, "wb") as fh:
-                np.savez(fh, **self.arrays)
-        return Path(path)
-
-
-def _saved_arrays(result: "RunResult") -> dict[str, np.ndarray]:
-    """The arrays RunResult.save writes (whatever the model records), without a file left behind."""
-    with tempfile.TemporaryDirectory(prefix="ridesim-run-") as d:
-        path = Path(d) / "run.npz"
-        result.save(path)
-        with np.load(path) as z:
-            return {k: z[k] for k in z.files}
-
-
 def run_spec(road="bar", speed_kph: float = 40.0, duration_s: float = 3.0, **options):
     """A :class:`~ridesim.ride.run.RunSpec`; ``road``: a spec string, a table (dict) or a road .toml file.
 
@@ -253,8 +160,7 @@ def simulate(vehicle=None, road="bar", speed_kph: float = 40.0, duration_s: floa
     from ridesim.ride import run as ride
 
     spec = spec if spec is not None else run_spec(road, speed_kph, duration_s, **options)
-    result = ride.simulate(_vehicle(vehicle), spec)
-    return Run(_saved_arrays(result), result)
+    return ride.simulate(_vehicle(vehicle), spec)
 
 
 def load_run(path: str | Path) -> Run:
@@ -270,7 +176,7 @@ def load_run(path: str | Path) -> Run:
     missing = [k for k in ("t", "window", *(f"acc_{q}" for q in POSITIONS)) if k not in arrays]
     if missing:
         raise UserError(f"{p}: not a ridesim saved run: missing {', '.join(missing)}")
-    return Run(arrays)
+    return Run.from_arrays(arrays, str(p))
 
 
 # --- roads -------------------------------------------------------------------------------

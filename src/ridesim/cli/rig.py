@@ -37,7 +37,7 @@ def cmd_four_post(args) -> int:
         if png:
             four_post.plot(png, r, f"{v.name} on the four-post rig: {signal.label}, {args.phase}")
     out = {"signal": signal.label, "phase": args.phase, "duration_s": duration,
-           "timestep_s": r.run.spec.timestep_s, **r.as_json()}
+           "timestep_s": r.run.spec["timestep_s"], **r.as_json()}
     if args.json:
         _emit_json(out)
         return 0

@@ -27,11 +27,9 @@ def cmd_simulate(args) -> int:
 
             result, validity = linear.simulate(v, spec)
             linear.warn(validity)
-            result.save(npz)
         else:
-            run = ridesim.simulate(v, spec=spec)
-            run.save(npz)
-            result = run.result
+            result = ridesim.simulate(v, spec=spec)
+        result.save(npz)
         if env:
             ride_report.plot_envelope(env, v, spec)
         if csv:
@@ -39,15 +37,10 @@ def cmd_simulate(args) -> int:
         if png:
             ride_report.plot(png, result, f"{v.name}: {spec.road} at {spec.speed_kph:g} km/h")
         if args.json:  # everything that could fail happens before the files are renamed into place
-            iso = result.comfort()
-            text = json.dumps({"road": spec.road, "speed_kph": spec.speed_kph, "rmsi_mean": result.rmsi_means(),
-                               "rmsi_mean_x": result.rmsi_means(axis=0),
+            text = json.dumps({"road": spec.road, "speed_kph": spec.speed_kph, **result.metrics(),
                                "tyre": {a: spec.vehicle(v).axle(a).tyre.model for a in ("front", "rear")},
-                               "units": "m/s^2", "time_history": str(args.output),
-                               "iso2631_wk": {p: {k: iso[p][k] for k in ("a_w", "vdv", "mtvv")} for p in iso},
-                               "window_s": list(result.window),
+                               "time_history": str(args.output),
                                "max_link_violation_mm": result.max_link_violation_m * 1e3, "method": args.method,
-                               **({"seat": seats} if (seats := result.seats()) else {}),
                                **({"validity": validity.as_json()} if validity else {})}, allow_nan=False)
         else:
             text = (ride_report.table(result) + "\n"

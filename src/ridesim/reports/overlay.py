@@ -57,7 +57,7 @@ def trace(result, label: str, road: str, exaggerate: float = 1.0, position: str 
     rz, rx = metrics.rmsi(t, a[:, 2]), metrics.rmsi(t, a[:, 0])
     t0 = result.window[0]
     return Trace(label, position, t, a[:, 2].copy(), a[:, 0].copy(), rz, rx, running_mean(t, rz, t0),
-                 running_mean(t, rx, t0), result.spec.speed_kph, road, exaggerate)
+                 running_mean(t, rx, t0), result.spec["speed_kph"], road, exaggerate)
 
 
 @lru_cache(maxsize=16)

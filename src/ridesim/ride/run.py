@@ -9,8 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
-import json
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import ClassVar
 
 import mujoco
@@ -18,11 +17,10 @@ import numpy as np
 from mujoco import rollout
 
 from ridesim import inputs, interrupts, mjlog, notes
-from ridesim.ride import metrics
 from ridesim.vehicle import bounds
 from ridesim.errors import UserError
-from ridesim.files import atomic_path
 from ridesim.model import builder, bushing_step, ring, statics
+from ridesim.ride.result import RunResult
 from ridesim.ride.road_input import RoadInput, road_input
 from ridesim.vehicle.reader import TYRE_MODELS, Vehicle, si, to_mm
 
@@ -144,58 +142,6 @@ class RunSpec:
         if self.timestep_s is not None:
             return self
         return dataclasses.replace(self, timestep_s=builder.timestep(vehicle))
-
-
-@dataclass
-class RunResult:
-    """Time histories of one run (SI). acc[position]: (N, 3) in chassis axes, gravity removed."""
-
-    spec: RunSpec
-    t: np.ndarray
-    acc: dict[str, np.ndarray]
-    window: tuple[float, float]
-    wheel_acc: dict[str, np.ndarray] = field(default_factory=dict)
-    tyre_load_n: dict[str, np.ndarray] = field(default_factory=dict)
-    stroke_mm: dict[str, np.ndarray] = field(default_factory=dict)
-    max_link_violation_m: float = 0.0
-    fx_n: dict[str, np.ndarray] = field(default_factory=dict)  # longitudinal tyre force, + forward
-    omega: dict[str, np.ndarray] = field(default_factory=dict)  # rim spin (rad/s), + rolling forward
-
-    def rmsi_means(self, axis: int = 2) -> dict[str, float]:
-        """Mean RMSI (Eq. 10, dT = 0.04 s) over the window, per position (m/s^2)."""
-        return {p: metrics.rmsi_mean(self.t, self.acc[p][:, axis], window=self.window) for p in POSITIONS}
-
-    def comfort(self, weighting: str = "Wk") -> dict[str, dict]:
-        """ISO 2631-1 summary (a_w, VDV, MTVV, crest factor, label) per position, Z axis."""
-        return {p: metrics.summary(self.t, self.acc[p][:, 2], weighting, window=self.window) for p in POSITIONS}
-
-    def seats(self) -> dict[str, dict[str, float]]:
-        """Per seat (ridesim.seats; none without): a_w (Wk, m/s^2) on the seat surface and on the floor
-        beneath it, SEAT = 100 a_w_seat / a_w_floor (%, ISO 10326-1), the seat surface's mean RMSI and VDV."""
-        out = {}
-        for key, acc in self.acc.items():
-            if key.startswith("seat_"):
-                pos = key.removeprefix("seat_")
-                seat = metrics.summary(self.t, acc[:, 2], "Wk", window=self.window)
-                floor = metrics.summary(self.t, self.acc[pos][:, 2], "Wk", window=self.window)
-                out[pos] = {"a_w_seat": seat["a_w"], "a_w_floor": floor["a_w"],
-                            "seat_pct": 100.0 * seat["a_w"] / floor["a_w"] if floor["a_w"] > 0 else float("nan"),
-                            "rmsi_mean_seat": seat["rmsi_mean"], "vdv_seat": seat["vdv"]}
-        return out
-
-    def save(self, path) -> None:
-        """Write the run as .npz atomically (the output contract of docs/conventions.md names)."""
-        arrays = {"t": self.t, "window": np.array(self.window)}
-        arrays.update({f"acc_{p}": a for p, a in self.acc.items()})  # the positions, and seat_<p> surfaces
-        arrays.update({f"acc_wheel_{c}": a for c, a in self.wheel_acc.items()})
-        arrays.update({f"tyre_load_{c}": a for c, a in self.tyre_load_n.items()})
-        arrays.update({f"stroke_{c}": a for c, a in self.stroke_mm.items()})
-        arrays.update({f"fx_{c}": a for c, a in self.fx_n.items()})
-        arrays.update({f"omega_{c}": a for c, a in self.omega.items()})
-        arrays["spec_json"] = np.array(json.dumps(self.spec.as_dict()))
-        with atomic_path(path, suffix=".npz") as tmp:
-            with open(tmp, "wb") as fh:
-                np.savez(fh, **arrays)
 
 
 # --- set-up ----------------------------------------------------------------------------
@@ -528,8 +474,7 @@ def postprocess(prep: PreparedRun, sd: np.ndarray, vehicle: Vehicle) -> RunResul
         design_z = si(builder.mirror(vehicle.axle(axle_name).hardpoints["wheel_centre"], sign))[2]
         strokes[c] = to_mm(_sensor(model, sd, f"wheel_pos_{c}")[:, 2] - design_z)
     window = prep.window if prep.window is not None else (spec.settle_s, float(t[-1]))
-    return RunResult(spec, t, acc, window, wheel, loads, strokes, float(viol.max()),
-                     fx, omega)
+    return RunResult(spec.as_dict(), t, acc, window, wheel, loads, strokes, float(viol.max()), fx, omega)
 
 
 def simulate(vehicle: Vehicle, spec: RunSpec = RunSpec(), reference: Vehicle | None = None) -> RunResult:
