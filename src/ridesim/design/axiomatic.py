@@ -36,6 +36,7 @@ import numpy as np
 
 from ridesim.design.matrix import DesignMatrix
 from ridesim.errors import UserError
+from ridesim.paper import sdf_design
 
 STRONG = 0.5
 NORMAL = 0.1
@@ -170,20 +171,8 @@ class Group:
 
 
 # Paper Tables 10 and 11 (new DPs), with the FR each is paired with in Eqs. 7 and 8.
-PAPER_GROUPS: dict[str, tuple[Group, ...]] = {
-    "mcpherson": (
-        Group("DP1'", (3, 6), fr=1, definition="Z of the tie rod (both ends)"),
-        Group("DP2'", (20,), fr=2, definition="Y of the strut top mount"),
-        Group("DP3'", (12, 15), fr=3, definition="Z of the lower-arm front and rear bushes"),
-        Group("DP4'", (8, 9), fr=4, definition="Y, Z of the lower ball joint"),
-        Group("DP5'", (7, 19), fr=5, definition="X of the ball joint and of the strut top"),
-    ),
-    "five_link": (
-        Group("DP1'", (3, 6), fr=1, definition="Z of the tie rod (both ends)"),
-        Group("DP2'", (21, 24), fr=2, definition="Z of the upper lateral link (both ends)"),
-        Group("DP3'", (27, 15), fr=3, definition="Z of the upper and lower trailing links at the wheel"),
-    ),
-}
+PAPER_GROUPS: dict[str, tuple[Group, ...]] = {name: tuple(Group(**g) for g in groups)
+                                              for name, groups in sdf_design.NEW_DPS.items()}
 
 
 def dp_number(label: str) -> int:
@@ -406,8 +395,7 @@ def design_order(dm: DesignMatrix, ordering: Ordering | None = None) -> DesignOr
     return DesignOrder(tuple((dm.frs[i], dm.dps[j]) for i, j in zip(ordering.rows, ordering.cols)), ordering)
 
 
-# Paper Table 12, by FR number.
-PAPER_ORDER: dict[str, tuple[int, ...]] = {"mcpherson": (5, 4, 3, 2, 1), "five_link": (2, 3, 1)}
+PAPER_ORDER = sdf_design.DESIGN_ORDER  # paper Table 12, by FR number
 
 
 def paper_order_labels(template_name: str, frs: tuple[str, ...]) -> tuple[str, ...]:

@@ -28,44 +28,11 @@ from pathlib import Path
 import numpy as np
 
 from ridesim import __version__, files
+from ridesim.paper import combined_marks, hardpoints
 
 QUICK_DPS = {"front": (9, 12, 13, 21), "rear": (12, 14, 19)}
 QUICK_DURATION_S = 1.0
 QUICK_ITER = 1
-
-# Paper Tables 5 and 6 (right corner, mm), as cleaned in shared/reference/paper_data.md.
-PAPER_HARDPOINTS = {
-    "front": {
-        "tie_rod_outer": ((1855, 703, 265), ""), "tie_rod_inner": ((1915, 330, 264), ""),
-        "lower_ball_joint": ((1716, 738, 135), ""), "lower_arm_front": ((1765, 375, 143), ""),
-        "lower_arm_rear": ((2079, 358, 152), ""), "strut_lower": ((1728, 622, 325), ""),
-        "strut_top": ((1756, 582, 787), ""), "wheel_centre": ((1724, 772, 256), ""),
-        "tyre_contact": ((1724, 772, -67.4), ""),
-    },
-    "rear": {
-        "tie_rod_outer": ((4505, 724, 143), ""), "tie_rod_inner": ((4505, 323, 162), 'X read "1505": reconstructed'),
-        "lower_lateral_outer": ((4346, 679, 190), ""),
-        "lower_lateral_inner": ((4316, 379, 198), 'X read "13 16": reconstructed'),
-        "lower_trailing_outer": ((4387, 710, 114), ""),
-        "lower_trailing_inner": ((4155, 195, 186), 'X read "1155": reconstructed'),
-        "upper_lateral_outer": ((4434, 765, 644), ""), "upper_lateral_inner": ((4624, 542, 635), ""),
-        "upper_trailing_outer": ((4431, 765, 611), 'X read "1131": reconstructed'),
-        "upper_trailing_inner": ((4350, 561, 620), "not a DP in the paper's 27"),
-        "wheel_centre": ((4421, 768, 210), 'X read "1121": reconstructed'),
-        "tyre_contact": ((4424, 768, -85.4), ""),
-    },
-}
-
-# Paper Table 17 (McPherson) as far as the scan can be read: DP -> marks in the paper's
-# columns toe (driver), camber (floor), W/B (steering), KPO (passenger), caster (VIP).
-# Row numbers are partly garbled in the scan (read in sequence); treat as uncertain.
-PAPER_TABLE17_COLUMNS = ("toe (driver)", "camber (floor)", "W/B (steering)", "KPO (passenger)", "caster (VIP)")
-PAPER_TABLE17 = {
-    2: ("A", "A", "", "", ""), 3: ("B", "A", "", "", ""), 5: ("", "", "", "", "A"), 6: ("B", "", "", "", ""),
-    7: ("", "", "", "", "B"), 8: ("", "", "", "B", ""), 9: ("C", "C", "A", "A", ""), 12: ("C", "C", "C", "A", ""),
-    15: ("", "", "B", "", ""), 16: ("A", "A", "A", "A", "A"), 17: ("A", "C", "A", "A", "A"),
-    19: ("A", "A", "A", "A", "C"), 20: ("A", "C", "A", "A", ""),
-}
 
 BLANK = "\u00b7"  # shown in a table cell that is blank on purpose (no mark)
 
@@ -166,7 +133,7 @@ def _hardpoints(page: Page, v, axle: str, table_no: int) -> None:
     rows = []
     for name in list(ax.template.names) + ["tyre_contact"]:
         ours = ax.hardpoints[name]
-        paper, note = PAPER_HARDPOINTS.get(axle, {}).get(name, (None, ""))
+        paper, note = hardpoints.HARDPOINTS.get(axle, {}).get(name, (None, ""))
         label = ax.template.hardpoint(name).label if name in ax.template.names else "tyre contact point"
         dp = f"DP{3 * dp_pts[name] + 1}-{3 * dp_pts[name] + 3}" if name in dp_pts else "-"
         same = paper is not None and np.allclose(ours, paper)
@@ -352,7 +319,7 @@ def _combined_section(page: Page, st, outdir: Path, axle: str, table_no: int) ->
     cm = st.marks[axle]
     page.h(3, f"Table {table_no}: combined matrix, {axle} axle")
     heads = [f"{(s or '-').split(' ', 1)[-1]} ({(r or '-').split(' ', 1)[-1]})" for s, r in cm.columns]
-    paper = PAPER_TABLE17 if axle == "front" else {}
+    paper = combined_marks.FRONT if axle == "front" else {}
     rows = []
     for j, d in enumerate(cm.dps):
         cells = [d] + [(m, m) for m in cm.marks[j]]
