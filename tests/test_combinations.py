@@ -19,8 +19,8 @@ import numpy as np
 import pytest
 import tomli_w
 
-import fe_frame
 from ridesim.errors import UserError
+from ridesim.examples import fe_frame
 from ridesim.linear import model as linear
 from ridesim.model import lumped_export
 from ridesim.ride import run as ride

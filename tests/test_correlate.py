@@ -366,7 +366,7 @@ def test_bad_modes_input(tmp_path, capsys, shapes):
 def test_fe_body_shapes_are_the_fe_files_own(tmp_path):
     """An FE body: each point's shape is the FE file's mass-normalised phi (translations) at the
     node the point is mapped to, up to the sign of the mode."""
-    import fe_frame
+    from ridesim.examples import fe_frame
 
     from ridesim.model import fe_modal
     from ridesim.vehicle import reader as vehicle

@@ -532,7 +532,7 @@ def test_sla_with_bars_on_an_fe_body(tmp_path):
     closes every link within the issue's 0.05 mm."""
     import tomllib
 
-    import fe_frame
+    from ridesim.examples import fe_frame
     import tomli_w
 
     from ridesim.ride import run as ride

@@ -1,7 +1,7 @@
 """[G] The body from the user's own FE modes (NPZ, Nastran OP2 + BDF), against truths built here.
 
 - the beam element against the analytic free-free beam (beta L = 4.730, 7.853, 10.996);
-- a beam-frame car body (tests/fe_frame.py) written as NPZ and as OP2 + BDF (pyNastran;
+- a beam-frame car body (ridesim.examples.fe_frame) written as NPZ and as OP2 + BDF (pyNastran;
   rear grids in a rotated local system, mm-t-s units), imported: every kept mode's
   compiled-model frequency within 1 % of the frame's own eigensolve, MAC >= 0.95 at the
   attachment and sensor nodes; the same from free vibration of the compiled model (one
@@ -26,14 +26,12 @@ import numpy as np
 import pytest
 import tomli_w
 
-sys.path.insert(0, str(Path(__file__).parent))
-import fe_frame  # noqa: E402
-
-from ridesim import cli  # noqa: E402
+from ridesim import cli
+from ridesim.examples import fe_frame
 from ridesim.model import flexbody, modal
 from ridesim.ride import run as ride
 from ridesim.vehicle import reader as vehicle
-from ridesim.model import builder, fe_modal  # noqa: E402
+from ridesim.model import builder, fe_modal
 
 N_FILE_MODES = 22  # 6 rigid + 16 elastic written to the files
 MAX_HZ = 80.0  # the vehicles keep the modes up to here (10 elastic modes)

@@ -236,12 +236,8 @@ def test_compliance_steer_comes_from_the_bushings(rigid_builtin, example):
 
 
 def test_softer_bushings_transmit_less_above_20_hz(example):
-    import sys
-
-    sys.path.insert(0, str(EXAMPLE.parents[2] / "tools"))
-    from bushing_sweep import scaled
-
-    t = {f: compliance.transmissibility(ride.simulate(scaled(example, f), ride.RunSpec(duration_s=1.5)))
+    t = {f: compliance.transmissibility(ride.simulate(compliance.scaled_bushings(example, f),
+                                                      ride.RunSpec(duration_s=1.5)))
          for f in (0.25, 1.0, None)}
     assert t[0.25] < t[1.0] < t[None]
 

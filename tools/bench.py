@@ -20,7 +20,7 @@
    (target: the linear one <= 3 s on 2 cores), one perturbed linear car's CPU by stage, each
    element's difference relative to its row's largest |element| and the A/B/C marks.
 6. The FE car against the lumped car: the built-in car with the beam-frame FE body of the
-   tests (tests/fe_frame.py, 10 modes to 80 Hz, 25 nodes) against the built-in car itself,
+   tests (ridesim.examples.fe_frame, 10 modes to 80 Hz, 25 nodes) against the built-in car itself,
    both on the rigid ring at its 0.8 ms step: a 20 s bar run as a user starts it
    (`python -m ridesim simulate --vehicle F --duration 20 --json`, a fresh process each:
    import, build, statics, run and metrics), alternated, median wall; their ratio (target
@@ -48,15 +48,11 @@ import threading
 import time
 from pathlib import Path
 
+import bench_kinematics  # beside this script: python puts its folder on sys.path
+import bench_ride
 import numpy as np
 
-TOOLS = Path(__file__).resolve().parent
-sys.path.insert(0, str(TOOLS))
-
-import bench_kinematics  # noqa: E402  (tools/ is not a package)
-import bench_ride  # noqa: E402
-
-from ridesim import __version__  # noqa: E402
+from ridesim import __version__
 from ridesim.design import matrix as design_matrix
 from ridesim.ride import run as ride, road_input
 from ridesim.studies import ride_matrix, sweep
@@ -455,8 +451,7 @@ def bench_linear_matrix(v, workers: int, duration_s: float, log, wait_s: float =
 # --- 6. the FE car against the lumped car --------------------------------------------------------
 def fe_vehicle_file(folder: Path) -> Path:
     """The built-in car with the tests' beam-frame FE body (NPZ, modes to 80 Hz), on its own tyres."""
-    sys.path.insert(0, str(TOOLS.parent / "tests"))
-    import fe_frame  # noqa: E402  (the tests' FE body)
+    from ridesim.examples import fe_frame
 
     frame = fe_frame.Frame()
     frame.write_npz(folder / "body.npz", 22)

@@ -10,7 +10,6 @@ Usage: python tools/bushing_sweep.py [--scales 0.125,0.25,0.5,0.75,1] [--plot do
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 from pathlib import Path
 
@@ -21,21 +20,6 @@ from ridesim.ride import run as ride
 from ridesim.vehicle import reader as vehicle
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "docs" / "examples" / "sedan_force_elements.toml"
-
-
-def scaled(v: vehicle.Vehicle, factor: float | None) -> vehicle.Vehicle:
-    """All bushings times ``factor`` (None: rigid joints)."""
-    for pos in ("front", "rear"):
-        ax = v.axle(pos)
-        bush = {} if factor is None else {
-            k: dataclasses.replace(
-                b, translational_n_per_mm=tuple(factor * x for x in b.translational_n_per_mm),
-                translational_damping_ns_per_m=tuple(factor * x for x in b.translational_damping_ns_per_m),
-                rotational_nm_per_deg=None if b.rotational_nm_per_deg is None else factor * b.rotational_nm_per_deg,
-                rotational_damping_nms_per_deg=factor * b.rotational_damping_nms_per_deg)
-            for k, b in ax.bushings.items()}
-        v = v.with_axle(dataclasses.replace(ax, bushings=bush))
-    return v
 
 
 def spectrum(res, name: str) -> tuple[np.ndarray, np.ndarray]:
@@ -57,7 +41,7 @@ def main() -> None:
     cases = [(f"x{float(s):g}", float(s)) for s in args.scales.split(",")] + [("rigid", None)]
     rows, spectra = [], {}
     for label, factor in cases:
-        res = ride.simulate(scaled(base, factor))
+        res = ride.simulate(compliance.scaled_bushings(base, factor))
         rows.append({"bushings": label, "scale": factor,
                      "transmissibility_20_60hz": compliance.transmissibility(res),
                      "body_rms_20_60hz": float(np.sqrt(np.mean([compliance.band_rms(res.t, res.acc[p][:, 2],

@@ -1,6 +1,6 @@
 """Mean RMSI of the paper's ride test against the number of kept FE body modes, and the time per run.
 
-The body is the beam-frame FE car body of the tests (tests/fe_frame.py: rails, cross
+The body is the beam-frame FE car body of the tests (ridesim.examples.fe_frame: rails, cross
 members, pillars, roof rails, strut towers, brackets to every body-side hardpoint and
 sensor; 60 nodes, 1027 kg), written as an NPZ body file; the rest of the car is the
 built-in sedan. For each mode count n (the n lowest elastic modes kept, rigid ones
@@ -23,14 +23,10 @@ import tempfile
 import time
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "tests"))
-
-import fe_frame  # noqa: E402  (the tests' FE body)
-
-from ridesim.ride import run as ride  # noqa: E402
+from ridesim.examples import fe_frame
+from ridesim.files import atomic_path
+from ridesim.ride import run as ride
 from ridesim.vehicle import reader as vehicle
-from ridesim.files import atomic_path  # noqa: E402
 
 POSITIONS = ride.POSITIONS
 

@@ -11,6 +11,8 @@ transmissibility of a ride run above 20 Hz.
 """
 from __future__ import annotations
 
+import dataclasses
+
 import mujoco
 import numpy as np
 
@@ -77,6 +79,22 @@ def transmissibility(result, band=BAND_HZ) -> float:
     body = [band_rms(result.t, result.acc[p][:, 2], band, result.window) for p in builder.SENSOR_POSITIONS]
     wheels = [band_rms(result.t, a[:, 2], band, result.window) for a in result.wheel_acc.values()]
     return float(np.sqrt(np.mean(np.square(body))) / np.sqrt(np.mean(np.square(wheels))))
+
+
+def scaled_bushings(v: Vehicle, factor: float | None) -> Vehicle:
+    """``v`` with every bushing times ``factor``, stiffness and damping together so the loss factor
+    stays (None: rigid joints, no bushings)."""
+    for pos in ("front", "rear"):
+        ax = v.axle(pos)
+        bush = {} if factor is None else {
+            k: dataclasses.replace(
+                b, translational_n_per_mm=tuple(factor * x for x in b.translational_n_per_mm),
+                translational_damping_ns_per_m=tuple(factor * x for x in b.translational_damping_ns_per_m),
+                rotational_nm_per_deg=None if b.rotational_nm_per_deg is None else factor * b.rotational_nm_per_deg,
+                rotational_damping_nms_per_deg=factor * b.rotational_damping_nms_per_deg)
+            for k, b in ax.bushings.items()}
+        v = v.with_axle(dataclasses.replace(ax, bushings=bush))
+    return v
 
 
 def corner_of(axle: str) -> str:

@@ -1,11 +1,15 @@
-"""A small FE car body built here with numpy/scipy, as the independent truth for the FE body.
+"""A beam-frame FE car body built here with numpy/scipy: an example FE body, and the tests' truth.
 
 3-D Euler-Bernoulli beam elements (Hermite cubic bending in two planes, linear axial and
 torsion; 12 DOF: ux uy uz rx ry rz at each end) assembled into a beam frame (side rails,
 cross members, pillars, roof rails, strut towers, brackets to the suspension and sensor
 nodes) with nodal masses; its free-free modes by a dense generalised eigensolve. Writers
-for the NPZ body file and for Nastran BDF + OP2 through pyNastran. Used by
-tests/test_fe_body.py and tools/fe_convergence.py. SI inside (m, kg, N, s).
+for the NPZ body file and for Nastran BDF + OP2 through pyNastran (installed as docs/fe-body.md
+says; the NPZ file needs nothing more), and the built-in car's vehicle file on this body
+(:func:`fe_vehicle_text`). The tests check the FE body against it (tests/test_fe_body.py);
+tools/fe_convergence.py and tools/bench.py time it. SI inside (m, kg, N, s).
+
+Example of use: docs/fe-body.md, "An example body".
 """
 from __future__ import annotations
 
