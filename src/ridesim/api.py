@@ -22,6 +22,7 @@ if TYPE_CHECKING:  # pragma: no cover
     import pandas
 
     from ridesim.design.matrix import DesignMatrix
+    from ridesim.ride.run import RunSpec
     from ridesim.roads.profiles import Road
     from ridesim.studies.parameter_study import Outcome
     from ridesim.vehicle.reader import Vehicle
@@ -32,7 +33,23 @@ POSITIONS = ("driver", "floor", "steering", "vip", "passenger")
 
 # --- vehicles ----------------------------------------------------------------------------
 def load_vehicle(path: str | Path | None = None) -> "Vehicle":
-    """Read and validate a vehicle file (TOML); ``None`` gives the built-in paper sedan."""
+    """Read and validate a vehicle file (TOML).
+
+    Parameters
+    ----------
+    path : str, Path or None
+        The vehicle file; None: the built-in paper sedan.
+
+    Returns
+    -------
+    Vehicle
+        The validated vehicle (frozen; ``with_axle``, ``with_tyre_model`` give changed copies).
+
+    Raises
+    ------
+    UserError
+        The file cannot be read, or a key is missing, unknown or out of its bounds.
+    """
     from ridesim.vehicle import reader as vehicle
 
     return vehicle.load(path)
@@ -45,10 +62,22 @@ def _vehicle(vehicle) -> "Vehicle":
 
 
 def export_vehicle(path: str | Path, vehicle=None) -> Path:
-    """Write ``vehicle`` (default: built-in) as an editable TOML vehicle file and the .tir files it
-    names beside it, all or none (:class:`ridesim.outputs.OutputPlan`).
+    """Write a vehicle as an editable TOML vehicle file, and the .tir files it names beside it,
+    all or none (:class:`ridesim.outputs.OutputPlan`).
 
     Passed back with ``--vehicle`` (or to :func:`load_vehicle`) it gives identical results.
+
+    Parameters
+    ----------
+    path : str or Path
+        The vehicle file to write (.toml).
+    vehicle : Vehicle, str, Path or None
+        The vehicle (a vehicle-file path: that file's); None: the built-in paper sedan.
+
+    Returns
+    -------
+    Path
+        ``path``.
     """
     from ridesim import files
     from ridesim.outputs import OutputPlan
@@ -63,13 +92,24 @@ def export_vehicle(path: str | Path, vehicle=None) -> Path:
 # --- kinematics --------------------------------------------------------------------------
 @dataclass(frozen=True)
 class Curves:
-    """SDF and other kinematic curves of one axle against wheel travel.
+    """SDF and other kinematic curves of one axle against wheel travel (:func:`kinematic_curves`).
 
-    ``data``: name -> array over ``travel_mm`` (toe_deg, camber_deg, wheelbase_change_mm,
-    kingpin_offset_mm, caster_deg, kingpin_inclination_deg, mechanical_trail_mm,
-    track_change_mm, spring_length_mm, motion_ratio, roll_centre_height_mm,
-    wheel_rate_n_per_mm: spring and stops times MR^2); NaN where an
-    axle has no steering axis. Sign conventions: docs/conventions.md.
+    ``curves["toe_deg"]`` is ``curves.data["toe_deg"]``. Sign conventions: docs/conventions.md.
+
+    Attributes
+    ----------
+    axle : str
+        ``"front"`` or ``"rear"``.
+    travel_mm : numpy.ndarray
+        Wheel travel of each point (mm, + bump).
+    data : dict
+        Name -> array over ``travel_mm``: toe_deg, camber_deg, wheelbase_change_mm,
+        kingpin_offset_mm, caster_deg, kingpin_inclination_deg, mechanical_trail_mm,
+        track_change_mm, spring_length_mm, motion_ratio, roll_centre_height_mm,
+        wheel_rate_n_per_mm (spring and stops times MR^2); NaN where the axle has no
+        steering axis.
+    raw : dict
+        The same as the solver returns them (names without units), for the reports.
     """
 
     axle: str
@@ -81,16 +121,35 @@ class Curves:
         return self.data[name]
 
     def to_dataframe(self) -> "pandas.DataFrame":
-        """One row per travel point, indexed by travel_mm."""
+        """The curves as a table.
+
+        Returns
+        -------
+        pandas.DataFrame
+            One row per travel point, indexed by ``travel_mm``; a column per curve of :attr:`data`.
+        """
         import pandas as pd
 
         return pd.DataFrame(self.data, index=pd.Index(self.travel_mm, name="travel_mm"))
 
 
 def kinematic_curves(vehicle=None, axle: str = "front", travel_mm=(-80.0, 80.0, 41)) -> Curves:
-    """Solve one axle's kinematics over wheel travel (mm, + bump).
+    """Solve one axle's kinematics over wheel travel.
 
-    ``travel_mm``: (min, max, n) or an array of strokes.
+    Parameters
+    ----------
+    vehicle : Vehicle, str, Path or None
+        A :class:`~ridesim.vehicle.reader.Vehicle`, a vehicle-file path, or None for the
+        built-in paper sedan.
+    axle : str
+        ``"front"`` or ``"rear"``.
+    travel_mm : tuple or array_like
+        (min, max, n) in mm (+ bump), or the strokes themselves.
+
+    Returns
+    -------
+    Curves
+        The SDFs and other curves at each stroke.
     """
     from ridesim.vehicle import force_elements
     from ridesim.errors import UserError
@@ -111,7 +170,22 @@ def kinematic_curves(vehicle=None, axle: str = "front", travel_mm=(-80.0, 80.0, 
 
 
 def performance_index(vehicle=None, axle: str = "front") -> dict[str, float | None]:
-    """Eq. 5 index of each SDF against the vehicle file's targets (0 = on target; None: no steering axis)."""
+    """Eq. 5 index of each SDF against the vehicle file's desired curves (targets).
+
+    Parameters
+    ----------
+    vehicle : Vehicle, str, Path or None
+        A :class:`~ridesim.vehicle.reader.Vehicle`, a vehicle-file path, or None for the
+        built-in paper sedan.
+    axle : str
+        ``"front"`` or ``"rear"``.
+
+    Returns
+    -------
+    dict
+        SDF (toe, camber, wheelbase_change, kingpin_offset, caster) -> index (0: on target);
+        None where the axle has no steering axis.
+    """
     from ridesim.design.performance import performance_index as index
     from ridesim.kinematics.sdf import SDF_NAMES
 
@@ -120,9 +194,23 @@ def performance_index(vehicle=None, axle: str = "front") -> dict[str, float | No
 
 
 def roll_stiffness(vehicle=None, axle: str = "front") -> dict[str, float]:
-    """Roll rates of one axle at design from the kinematics: per wheel in roll (N/mm, springs
-    k MR^2 and the anti-roll bar) and the axle's roll stiffness (N m/deg); layout as the
-    ``"roll"`` object of ``ridesim kinematics --json`` (docs/conventions.md)."""
+    """Roll rates of one axle at design, from the kinematics.
+
+    Parameters
+    ----------
+    vehicle : Vehicle, str, Path or None
+        A :class:`~ridesim.vehicle.reader.Vehicle`, a vehicle-file path, or None for the
+        built-in paper sedan.
+    axle : str
+        ``"front"`` or ``"rear"``.
+
+    Returns
+    -------
+    dict
+        As the ``"roll"`` object of ``ridesim kinematics --json`` (docs/conventions.md): the
+        wheel rates in roll of the springs (k MR^2) and of the anti-roll bar (N/mm), the track
+        (mm), and the axle's roll stiffness from each and in total (N m/deg).
+    """
     from ridesim.vehicle import roll
     from ridesim.errors import UserError
 
@@ -132,10 +220,25 @@ def roll_stiffness(vehicle=None, axle: str = "front") -> dict[str, float]:
 
 
 # --- ride runs ---------------------------------------------------------------------------
-def run_spec(road="bar", speed_kph: float = 40.0, duration_s: float = 3.0, **options):
-    """A :class:`~ridesim.ride.run.RunSpec`; ``road``: a spec string, a table (dict) or a road .toml file.
+def run_spec(road="bar", speed_kph: float = 40.0, duration_s: float = 3.0, **options) -> "RunSpec":
+    """What to run: a checked :class:`~ridesim.ride.run.RunSpec`.
 
-    ``options``: the other RunSpec fields (settle_s, tyre, timestep_s, ...).
+    Parameters
+    ----------
+    road : str, dict or Path
+        A road spec string (``"bar"``, ``"iso8608:class=C,seed=1"``, ...), a table
+        (``{"kind": "bar", ...}``) or a road .toml file.
+    speed_kph : float
+        Forward speed (km/h).
+    duration_s : float
+        Length of the run (s).
+    **options
+        The other RunSpec fields: settle_s, tyre, timestep_s, window_s, window_road_m.
+
+    Returns
+    -------
+    RunSpec
+        The run's settings; a bad road or setting raises :class:`UserError` here.
     """
     from ridesim.roads import profiles as roads
     from ridesim.ride.run import RunSpec
@@ -152,10 +255,27 @@ def simulate(vehicle=None, road="bar", speed_kph: float = 40.0, duration_s: floa
              **options) -> Run:
     """One ride run (default: the paper's 10 x 10 mm bar at 40 km/h for 3 s).
 
-    ``road``: ``"bar"``, ``"bar:height_mm=10,length_mm=10"``, ``"iso8608:class=C,seed=1"``,
-    ``"crg:path=road.crg"``, a dict ``{"kind": "bar", ...}`` or a road .toml file;
-    ``options``: settle_s, tyre, timestep_s (see :class:`~ridesim.ride.run.RunSpec`);
-    ``spec``: a ready :func:`run_spec` instead of road, speed, duration and options.
+    Parameters
+    ----------
+    vehicle : Vehicle, str, Path or None
+        A :class:`~ridesim.vehicle.reader.Vehicle`, a vehicle-file path, or None for the
+        built-in paper sedan.
+    road : str, dict or Path
+        ``"bar"``, ``"bar:height_mm=10,length_mm=10"``, ``"iso8608:class=C,seed=1"``,
+        ``"crg:path=road.crg"``, a table ``{"kind": "bar", ...}`` or a road .toml file.
+    speed_kph : float
+        Forward speed (km/h).
+    duration_s : float
+        Length of the run (s).
+    spec : RunSpec, optional
+        A ready :func:`run_spec` instead of road, speed, duration and options.
+    **options
+        settle_s, tyre, timestep_s, ... (see :class:`~ridesim.ride.run.RunSpec`).
+
+    Returns
+    -------
+    Run
+        The time histories and their metrics.
     """
     from ridesim.ride import run as ride
 
@@ -164,7 +284,23 @@ def simulate(vehicle=None, road="bar", speed_kph: float = 40.0, duration_s: floa
 
 
 def load_run(path: str | Path) -> Run:
-    """A saved run (``.npz`` from ``ridesim simulate -o`` or :meth:`Run.save`)."""
+    """Read a saved run.
+
+    Parameters
+    ----------
+    path : str or Path
+        A ``.npz`` file from ``ridesim simulate -o`` or :meth:`Run.save`.
+
+    Returns
+    -------
+    Run
+        The run, with the same arrays and metrics as when it was saved.
+
+    Raises
+    ------
+    UserError
+        The file cannot be read or is not a ridesim saved run.
+    """
     from ridesim.errors import UserError
 
     p = Path(path)
@@ -181,7 +317,19 @@ def load_run(path: str | Path) -> Run:
 
 # --- roads -------------------------------------------------------------------------------
 def road(spec) -> "Road":
-    """A road profile from a spec string, a table or a road .toml file; ``.height(x_m, 'left')`` in m."""
+    """A road profile.
+
+    Parameters
+    ----------
+    spec : str, dict or Path
+        A road spec string (``"bar"``, ``"iso8608:class=C,seed=1"``, ``"crg:path=road.crg"``,
+        ...), a table (``{"kind": "bar", ...}``) or a road .toml file.
+
+    Returns
+    -------
+    Road
+        The profile: ``.height(x_m, "left")`` gives the height (m) under a wheel track.
+    """
     from ridesim.roads import profiles as roads
 
     if isinstance(spec, (str, Path)) and str(spec).endswith(".toml"):
@@ -191,11 +339,27 @@ def road(spec) -> "Road":
 
 def export_road(spec, path: str | Path, vehicle=None, du_mm: float | None = None,
                 length_m: float | None = None) -> dict:
-    """Write any road as an OpenCRG file (atomically), laid out for ``vehicle``'s tracks.
+    """Write any road as an OpenCRG file (atomically), laid out for a vehicle's tracks.
 
     Read back with ``road="crg:path=FILE"`` it gives the same heights under each wheel.
-    ``du_mm``: spacing along the road (default 2.5 mm); ``length_m``: default the road's
-    own. Returns what was written: path, road, length_m, du_m, cross_sections, v_m.
+
+    Parameters
+    ----------
+    spec : str, dict or Path
+        The road, as :func:`road` takes it.
+    path : str or Path
+        The .crg file to write.
+    vehicle : Vehicle, str, Path or None
+        Whose wheel tracks the file's long sections follow; None: the built-in paper sedan.
+    du_mm : float, optional
+        Spacing along the road (mm); default 2.5.
+    length_m : float, optional
+        Length written (m); default the road's own.
+
+    Returns
+    -------
+    dict
+        What was written: path, road, length_m, du_m, cross_sections, v_m.
     """
     from ridesim import files
     from ridesim.roads import crg
@@ -218,12 +382,43 @@ def compute_design_matrix(vehicle=None, kind: str = "sdf", axle: str = "front", 
                   progress: bool = True) -> "DesignMatrix":
     """Design matrix A_ij = dFR_i/dDP_j of one axle (rows = FRs, columns = DPs).
 
-    ``kind="sdf"``: Eq. 6, the SDF performance indices (1/mm), ``method`` "ift" (exact) or
-    "fd" (central differences, ``step_mm`` default 0.05). ``kind="ride"``: Eq. 11, mean RMSI
-    per position from +-``step_mm`` (default 1) perturbed ride runs on ``road`` at
-    ``speed_kph``, run on ``executor``; ``dps`` picks columns (e.g. "9,12,21" or "1-6");
-    ``store``: a result folder (finished runs are reused). ``progress``: a bar on a terminal.
-    The result has ``frs``, ``dps``, ``matrix`` (numpy) and ``to_dataframe()``.
+    Parameters
+    ----------
+    vehicle : Vehicle, str, Path or None
+        A :class:`~ridesim.vehicle.reader.Vehicle`, a vehicle-file path, or None for the
+        built-in paper sedan.
+    kind : str
+        ``"sdf"``: Eq. 6, the SDF performance indices (1/mm); ``"ride"``: Eq. 11, the mean
+        RMSI per position from perturbed ride runs (m/s^2/mm).
+    axle : str
+        ``"front"`` or ``"rear"``.
+    method : str
+        SDF only: ``"ift"`` (exact, implicit function theorem) or ``"fd"`` (central differences).
+    step_mm : float, optional
+        Perturbation (mm): default 0.05 for ``"fd"`` SDFs, 1 for ride runs (+- each).
+    dp_set : str, optional
+        ``"paper"`` (the paper's DPs) or ``"all"``; default the vehicle file's.
+    dps : str or list of int, optional
+        Ride only: the DP columns by number, e.g. ``"9,12,21"`` or ``"1-6"``.
+    road : str, dict or Path
+        Ride only: the road of the runs, as :func:`road` takes it.
+    speed_kph : float
+        Ride only: forward speed (km/h).
+    duration_s : float
+        Ride only: length of each run (s).
+    executor : str
+        Ride only: where the runs go (``"serial"``, ``"threads"``, ``"processes"``, ``"dask"``).
+    workers : int, optional
+        Ride only: parallel runs; default the executor's.
+    store : str or Path, optional
+        Ride only: a result folder; finished runs in it are reused.
+    progress : bool
+        A progress bar on a terminal.
+
+    Returns
+    -------
+    DesignMatrix
+        ``frs``, ``dps`` (labels), ``matrix`` (numpy, FRs x DPs), ``to_dataframe()``.
     """
     from ridesim.design import sdf_study as design
     from ridesim.studies import design_ride, sweep
@@ -251,18 +446,33 @@ def compute_design_matrix(vehicle=None, kind: str = "sdf", axle: str = "front", 
 # --- sweeps ------------------------------------------------------------------------------
 @dataclass
 class Sweep:
-    """A finished sweep: ``table`` (pandas, one row per point: inputs, outputs, status, error,
-    wall_s, key) and the :class:`~ridesim.studies.parameter_study.Outcome` behind it."""
+    """A finished sweep (:func:`run_sweep`).
+
+    Attributes
+    ----------
+    outcome : Outcome
+        The :class:`~ridesim.studies.parameter_study.Outcome` behind the table (its rows, the study).
+    table : pandas.DataFrame
+        One row per point, indexed by point: inputs, outputs, status, error, wall_s, key.
+    """
 
     outcome: "Outcome"
     table: "pandas.DataFrame"
 
     @property
     def failed(self) -> int:
+        """The number of points that failed (their ``status`` is not ``"ok"``)."""
         return self.outcome.failed
 
     def sensitivities(self) -> dict[str, dict[str, float | None]]:
-        """Linear effect of each parameter over its range on each output (the tornado chart's numbers)."""
+        """Linear effect of each parameter over its range on each output (the tornado chart's numbers).
+
+        Returns
+        -------
+        dict
+            Output -> parameter -> effect over the parameter's range (the output's units); None
+            where the points do not give one.
+        """
         from ridesim.studies import parameter_study as study
 
         return study.sensitivities(self.outcome)
@@ -272,12 +482,41 @@ def run_sweep(study: str | Path | None = None, *, vehicle=None, params=(), outpu
           samples: int | None = None, seed: int | None = None, run: dict | None = None,
           executor: str = "processes", workers: int | None = None, store: str | Path | None = None,
           scheduler: str | None = None, progress: bool = True) -> Sweep:
-    """Run a study file or a sweep given as ``params`` (``"NAME=LOW:HIGH:N"``, ``"NAME=V1,V2"``).
+    """Run a study file, or a sweep given as parameters.
 
-    ``outputs``: names such as ``"rmsi_mean.vip"``, ``"index.rear.toe"``, ``"rmsi_mean.*"``;
-    ``run``: base-run fields (road, speed_kph, duration_s, ...); ``store``: a result folder
-    (finished runs are reused); ``scheduler``: a Dask scheduler address (executor "dask").
-    ``vehicle`` here is a file path or None. ``progress``: a bar on a terminal.
+    Parameters
+    ----------
+    study : str or Path, optional
+        A study file (.toml); the keywords below add to or replace what it says.
+    vehicle : str or Path, optional
+        The vehicle file (the runs rebuild the car from it); None: the study's, else the built-in.
+    params : sequence of str
+        ``"NAME=LOW:HIGH:N"`` or ``"NAME=V1,V2"``, e.g. ``"run.speed_kph=30,50"``.
+    outputs : str or list of str, optional
+        Output names such as ``"rmsi_mean.vip"``, ``"index.rear.toe"``, ``"rmsi_mean.*"``.
+    design : str, optional
+        How the points are chosen: ``"grid"``, ``"list"``, ``"lhs"`` or ``"sobol"``; default a grid.
+    samples : int, optional
+        Points of a sampled design.
+    seed : int, optional
+        Seed of a sampled design.
+    run : dict, optional
+        Base-run fields: road, speed_kph, duration_s, ...
+    executor : str
+        ``"serial"``, ``"threads"``, ``"processes"`` or ``"dask"``.
+    workers : int, optional
+        Parallel runs; default the executor's.
+    store : str or Path, optional
+        A result folder; finished runs in it are reused.
+    scheduler : str, optional
+        A Dask scheduler address (executor ``"dask"``).
+    progress : bool
+        A progress bar on a terminal.
+
+    Returns
+    -------
+    Sweep
+        The table of points and the outcome behind it.
     """
     import pandas as pd
 

@@ -120,7 +120,18 @@ class RunResult:
         return {p: float(metrics.rmsi_mean(self.t, self.acc(p, axis), window=self.window)) for p in self.positions}
 
     def rmsi_means(self, axis: int = 2) -> dict[str, float]:
-        """:meth:`rmsi_mean` with the axis as a column index (0 x, 1 y, 2 z)."""
+        """:meth:`rmsi_mean` with the axis as a column index.
+
+        Parameters
+        ----------
+        axis : int
+            0 (x), 1 (y) or 2 (z).
+
+        Returns
+        -------
+        dict
+            Position -> mean RMSI (m/s^2).
+        """
         return self.rmsi_mean("xyz"[axis])
 
     def comfort(self, weighting: str = "Wk") -> dict[str, dict]:
