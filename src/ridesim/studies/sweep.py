@@ -98,14 +98,13 @@ def _file_digest(path: str) -> str:
 
 
 def outputs_of(result) -> dict[str, float]:
-    """Scalar outputs of a ride run: RMSI mean (z and x), ISO 2631-1 Wk metrics per position, closure."""
-    out = {f"rmsi_mean.{p}": v for p, v in result.rmsi_means().items()}
-    out.update({f"rmsi_mean_x.{p}": v for p, v in result.rmsi_means(axis=0).items()})
-    for p, m in result.comfort().items():
-        for k in ("a_w", "vdv", "mtvv"):
-            out[f"{k}.{p}"] = float(m[k])
-    for p, m in result.seats().items():  # a car with seats: SEAT and the seat surface's metrics
-        out.update({f"{k}.{p}": float(v) for k, v in m.items()})
+    """Scalar outputs of a ride run (a ridesim.Run): its metrics, as ``simulate --json`` gives them
+    (RMSI mean z and x, ISO 2631-1 Wk a_w, VDV, MTVV; with seats, SEAT and the seat surface's),
+    named ``<metric>.<position>``, and the closure error."""
+    m = result.metrics()
+    out = {f"{k}.{p}": float(v) for k in ("rmsi_mean", "rmsi_mean_x") for p, v in m[k].items()}
+    for group in (m["iso2631_wk"], m.get("seat", {})):
+        out.update({f"{k}.{p}": float(v) for p, values in group.items() for k, v in values.items()})
     out["max_link_violation_mm"] = float(to_mm(result.max_link_violation_m))
     return out
 
