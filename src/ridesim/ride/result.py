@@ -28,6 +28,13 @@ SAVED = (("acc_", "acc"), ("acc_wheel_", "wheel_acc"), ("tyre_load_", "tyre_load
 REQUIRED = ("t", "window")
 
 
+def _plain(value):
+    """A numpy scalar of a run's settings (np.int64(40) km/h) as the Python number JSON writes."""
+    if isinstance(value, np.generic):
+        return value.item()
+    raise TypeError(f"{type(value).__name__} is not a setting a saved run can record")
+
+
 class Accelerations(dict):
     """Accelerations by position (``driver`` ..., ``seat_<position>``): (N, 3) arrays in m/s^2,
     chassis axes, gravity removed; called, one column of one position."""
@@ -87,7 +94,7 @@ class RunResult:
     omega: dict[str, np.ndarray] = field(default_factory=dict)
 
     def __post_init__(self):
-        self.spec = json.loads(json.dumps(self.spec))  # as spec_json records it (tuples as lists)
+        self.spec = json.loads(json.dumps(self.spec, default=_plain))  # as spec_json records it (tuples as lists)
         self.acc = Accelerations(self.acc)
         self.window = (float(self.window[0]), float(self.window[1]))
 
