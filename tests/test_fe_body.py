@@ -1,7 +1,7 @@
 """[G] The body from the user's own FE modes (NPZ, Nastran OP2 + BDF), against truths built here.
 
 - the beam element against the analytic free-free beam (beta L = 4.730, 7.853, 10.996);
-- a beam-frame car body (tests/fe_frame.py) written as NPZ and as OP2 + BDF (pyNastran;
+- a beam-frame car body (ridesim.examples.fe_frame) written as NPZ and as OP2 + BDF (pyNastran;
   rear grids in a rotated local system, mm-t-s units), imported: every kept mode's
   compiled-model frequency within 1 % of the frame's own eigensolve, MAC >= 0.95 at the
   attachment and sensor nodes; the same from free vibration of the compiled model (one
@@ -26,14 +26,12 @@ import numpy as np
 import pytest
 import tomli_w
 
-sys.path.insert(0, str(Path(__file__).parent))
-import fe_frame  # noqa: E402
-
-from ridesim import cli  # noqa: E402
+from ridesim import cli
+from ridesim.examples import fe_frame
 from ridesim.model import flexbody, modal
 from ridesim.ride import run as ride
 from ridesim.vehicle import reader as vehicle
-from ridesim.model import builder, fe_modal  # noqa: E402
+from ridesim.model import builder, fe_modal
 
 N_FILE_MODES = 22  # 6 rigid + 16 elastic written to the files
 MAX_HZ = 80.0  # the vehicles keep the modes up to here (10 elastic modes)
@@ -204,7 +202,7 @@ def test_lumped_body_round_trip_gives_the_lumped_cars_ride(builtin, tmp_path, ty
         assert abs(m.model_hz / m.fe_hz - 1) < 0.01 and m.mac >= 0.95
     fe_run = ride.simulate(v)
     lumped = ride.simulate(vehicle.load(lumped_path).with_tyre_model(tyre))
-    assert fe_run.spec.timestep_s == lumped.spec.timestep_s == builder.timestep(v)
+    assert fe_run.spec["timestep_s"] == lumped.spec["timestep_s"] == builder.timestep(v)
     want = lumped.rmsi_means()
     for p, val in fe_run.rmsi_means().items():
         assert abs(val / want[p] - 1) < 0.01, (p, val, want[p])
@@ -274,7 +272,7 @@ def test_fe_copies_of_the_examples_run_on_the_ring(tmp_path, example, step_s):
     lumped, fe = _lumped_as_fe(tmp_path, EXAMPLES / example, ring=True)
     spec = ride.RunSpec(timestep_s=step_s)
     a, b = ride.simulate(vehicle.load(fe), spec), ride.simulate(vehicle.load(lumped), spec)
-    assert a.spec.timestep_s == (step_s or builder.RING_TIMESTEP_S)
+    assert a.spec["timestep_s"] == (step_s or builder.RING_TIMESTEP_S)
     want = b.rmsi_means()
     for p, val in a.rmsi_means().items():
         assert abs(val / want[p] - 1) < 0.02, (p, val, want[p])

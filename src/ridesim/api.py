@@ -10,31 +10,46 @@ Heavy modules (MuJoCo, pandas, matplotlib) are imported when a function needs th
 """
 from __future__ import annotations
 
-import json
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+from ridesim.ride.result import RunResult as Run
 
 if TYPE_CHECKING:  # pragma: no cover
     import pandas
 
     from ridesim.design.matrix import DesignMatrix
-    from ridesim.ride.run import RunResult
+    from ridesim.ride.run import RunSpec
     from ridesim.roads.profiles import Road
     from ridesim.studies.parameter_study import Outcome
     from ridesim.vehicle.reader import Vehicle
 
 #: The five seat/floor/steering positions of a ride run (docs/conventions.md names).
 POSITIONS = ("driver", "floor", "steering", "vip", "passenger")
-_AXES = {"x": 0, "y": 1, "z": 2}
 
 
 # --- vehicles ----------------------------------------------------------------------------
 def load_vehicle(path: str | Path | None = None) -> "Vehicle":
-    """Read and validate a vehicle file (TOML); ``None`` gives the built-in paper sedan."""
+    """Read and validate a vehicle file (TOML).
+
+    Parameters
+    ----------
+    path : str, Path or None
+        The vehicle file; None: the built-in paper sedan.
+
+    Returns
+    -------
+    Vehicle
+        The validated vehicle (frozen; ``with_axle``, ``with_tyre_model`` give changed copies).
+
+    Raises
+    ------
+    UserError
+        The file cannot be read, or a key is missing, unknown or out of its bounds.
+    """
     from ridesim.vehicle import reader as vehicle
 
     return vehicle.load(path)
@@ -47,10 +62,22 @@ def _vehicle(vehicle) -> "Vehicle":
 
 
 def export_vehicle(path: str | Path, vehicle=None) -> Path:
-    """Write ``vehicle`` (default: built-in) as an editable TOML vehicle file and the .tir files it
-    names beside it, all or none (:class:`ridesim.outputs.OutputPlan`).
+    """Write a vehicle as an editable TOML vehicle file, and the .tir files it names beside it,
+    all or none (:class:`ridesim.outputs.OutputPlan`).
 
     Passed back with ``--vehicle`` (or to :func:`load_vehicle`) it gives identical results.
+
+    Parameters
+    ----------
+    path : str or Path
+        The vehicle file to write (.toml).
+    vehicle : Vehicle, str, Path or None
+        The vehicle (a vehicle-file path: that file's); None: the built-in paper sedan.
+
+    Returns
+    -------
+    Path
+        ``path``.
     """
     from ridesim import files
     from ridesim.outputs import OutputPlan
@@ -65,13 +92,24 @@ def export_vehicle(path: str | Path, vehicle=None) -> Path:
 # --- kinematics --------------------------------------------------------------------------
 @dataclass(frozen=True)
 class Curves:
-    """SDF and other kinematic curves of one axle against wheel travel.
+    """SDF and other kinematic curves of one axle against wheel travel (:func:`kinematic_curves`).
 
-    ``data``: name -> array over ``travel_mm`` (toe_deg, camber_deg, wheelbase_change_mm,
-    kingpin_offset_mm, caster_deg, kingpin_inclination_deg, mechanical_trail_mm,
-    track_change_mm, spring_length_mm, motion_ratio, roll_centre_height_mm,
-    wheel_rate_n_per_mm: spring and stops times MR^2); NaN where an
-    axle has no steering axis. Sign conventions: docs/conventions.md.
+    ``curves["toe_deg"]`` is ``curves.data["toe_deg"]``. Sign conventions: docs/conventions.md.
+
+    Attributes
+    ----------
+    axle : str
+        ``"front"`` or ``"rear"``.
+    travel_mm : numpy.ndarray
+        Wheel travel of each point (mm, + bump).
+    data : dict
+        Name -> array over ``travel_mm``: toe_deg, camber_deg, wheelbase_change_mm,
+        kingpin_offset_mm, caster_deg, kingpin_inclination_deg, mechanical_trail_mm,
+        track_change_mm, spring_length_mm, motion_ratio, roll_centre_height_mm,
+        wheel_rate_n_per_mm (spring and stops times MR^2); NaN where the axle has no
+        steering axis.
+    raw : dict
+        The same as the solver returns them (names without units), for the reports.
     """
 
     axle: str
@@ -83,16 +121,35 @@ class Curves:
         return self.data[name]
 
     def to_dataframe(self) -> "pandas.DataFrame":
-        """One row per travel point, indexed by travel_mm."""
+        """The curves as a table.
+
+        Returns
+        -------
+        pandas.DataFrame
+            One row per travel point, indexed by ``travel_mm``; a column per curve of :attr:`data`.
+        """
         import pandas as pd
 
         return pd.DataFrame(self.data, index=pd.Index(self.travel_mm, name="travel_mm"))
 
 
 def kinematic_curves(vehicle=None, axle: str = "front", travel_mm=(-80.0, 80.0, 41)) -> Curves:
-    """Solve one axle's kinematics over wheel travel (mm, + bump).
+    """Solve one axle's kinematics over wheel travel.
 
-    ``travel_mm``: (min, max, n) or an array of strokes.
+    Parameters
+    ----------
+    vehicle : Vehicle, str, Path or None
+        A :class:`~ridesim.vehicle.reader.Vehicle`, a vehicle-file path, or None for the
+        built-in paper sedan.
+    axle : str
+        ``"front"`` or ``"rear"``.
+    travel_mm : tuple or array_like
+        (min, max, n) in mm (+ bump), or the strokes themselves.
+
+    Returns
+    -------
+    Curves
+        The SDFs and other curves at each stroke.
     """
     from ridesim.vehicle import force_elements
     from ridesim.errors import UserError
@@ -113,7 +170,22 @@ def kinematic_curves(vehicle=None, axle: str = "front", travel_mm=(-80.0, 80.0, 
 
 
 def performance_index(vehicle=None, axle: str = "front") -> dict[str, float | None]:
-    """Eq. 5 index of each SDF against the vehicle file's targets (0 = on target; None: no steering axis)."""
+    """Eq. 5 index of each SDF against the vehicle file's desired curves (targets).
+
+    Parameters
+    ----------
+    vehicle : Vehicle, str, Path or None
+        A :class:`~ridesim.vehicle.reader.Vehicle`, a vehicle-file path, or None for the
+        built-in paper sedan.
+    axle : str
+        ``"front"`` or ``"rear"``.
+
+    Returns
+    -------
+    dict
+        SDF (toe, camber, wheelbase_change, kingpin_offset, caster) -> index (0: on target);
+        None where the axle has no steering axis.
+    """
     from ridesim.design.performance import performance_index as index
     from ridesim.kinematics.sdf import SDF_NAMES
 
@@ -122,9 +194,23 @@ def performance_index(vehicle=None, axle: str = "front") -> dict[str, float | No
 
 
 def roll_stiffness(vehicle=None, axle: str = "front") -> dict[str, float]:
-    """Roll rates of one axle at design from the kinematics: per wheel in roll (N/mm, springs
-    k MR^2 and the anti-roll bar) and the axle's roll stiffness (N m/deg); layout as the
-    ``"roll"`` object of ``ridesim kinematics --json`` (docs/conventions.md)."""
+    """Roll rates of one axle at design, from the kinematics.
+
+    Parameters
+    ----------
+    vehicle : Vehicle, str, Path or None
+        A :class:`~ridesim.vehicle.reader.Vehicle`, a vehicle-file path, or None for the
+        built-in paper sedan.
+    axle : str
+        ``"front"`` or ``"rear"``.
+
+    Returns
+    -------
+    dict
+        As the ``"roll"`` object of ``ridesim kinematics --json`` (docs/conventions.md): the
+        wheel rates in roll of the springs (k MR^2) and of the anti-roll bar (N/mm), the track
+        (mm), and the axle's roll stiffness from each and in total (N m/deg).
+    """
     from ridesim.vehicle import roll
     from ridesim.errors import UserError
 
@@ -134,101 +220,25 @@ def roll_stiffness(vehicle=None, axle: str = "front") -> dict[str, float]:
 
 
 # --- ride runs ---------------------------------------------------------------------------
-class Run:
-    """One ride run: the saved-run arrays, the metrics, and the time histories as a DataFrame.
+def run_spec(road="bar", speed_kph: float = 40.0, duration_s: float = 3.0, **options) -> "RunSpec":
+    """What to run: a checked :class:`~ridesim.ride.run.RunSpec`.
 
-    ``arrays`` holds exactly what ``ridesim simulate -o run.npz`` saves
-    (docs/conventions.md): ``t`` (s), ``acc_<position>`` (N x 3, m/s^2, chassis axes, gravity
-    removed), ``window`` (s), and per corner (fl, fr, rl, rr) what the model records
-    (``acc_wheel_<c>``, ``tyre_load_<c>``, ``stroke_<c>`` ...). ``result`` is the
-    :class:`~ridesim.ride.run.RunResult` when the run was made here (None when loaded from a file).
-    """
+    Parameters
+    ----------
+    road : str, dict or Path
+        A road spec string (``"bar"``, ``"iso8608:class=C,seed=1"``, ...), a table
+        (``{"kind": "bar", ...}``) or a road .toml file.
+    speed_kph : float
+        Forward speed (km/h).
+    duration_s : float
+        Length of the run (s).
+    **options
+        The other RunSpec fields: settle_s, tyre, timestep_s, window_s, window_road_m.
 
-    def __init__(self, arrays: dict[str, np.ndarray], result: "RunResult | None" = None):
-        self.arrays = dict(arrays)
-        self.result = result
-        spec = self.arrays.get("spec_json")
-        self.spec: dict = json.loads(str(spec)) if spec is not None else {}
-
-    def __repr__(self) -> str:
-        s = self.spec
-        return (f"<ridesim.Run {s.get('road', '?')!r} at {s.get('speed_kph', '?')} km/h, "
-                f"{self.t.size} samples to {self.t[-1]:g} s>")
-
-    @property
-    def t(self) -> np.ndarray:
-        """Time of each sample (s)."""
-        return self.arrays["t"]
-
-    @property
-    def window(self) -> tuple[float, float]:
-        """Start and end (s) of the window the metrics are taken over."""
-        w = self.arrays["window"]
-        return float(w[0]), float(w[1])
-
-    def acc(self, position: str, axis: str = "z") -> np.ndarray:
-        """Acceleration (m/s^2) of a position along a chassis axis ('x' rearward, 'y' right, 'z' up)."""
-        return self.arrays[f"acc_{position}"][:, _AXES[axis]]
-
-    def rmsi_mean(self, axis: str = "z") -> dict[str, float]:
-        """Mean impulsive RMS (Eq. 10, dT = 0.04 s) over the window, per position (m/s^2)."""
-        from ridesim.ride import metrics
-
-        return {p: float(metrics.rmsi_mean(self.t, self.acc(p, axis), window=self.window)) for p in POSITIONS}
-
-    def comfort(self, weighting: str = "Wk") -> dict[str, dict]:
-        """ISO 2631-1 (a_w, VDV, MTVV, crest factor, comfort label) per position, Z axis."""
-        from ridesim.ride import metrics
-
-        return {p: metrics.summary(self.t, self.acc(p), weighting, window=self.window) for p in POSITIONS}
-
-    def metrics(self) -> dict[str, Any]:
-        """The figures of ``simulate --json``: rmsi_mean, rmsi_mean_x, iso2631_wk, window_s (m/s^2, s)."""
-        iso = self.comfort()
-        return {"rmsi_mean": self.rmsi_mean(), "rmsi_mean_x": self.rmsi_mean("x"),
-                "iso2631_wk": {p: {k: iso[p][k] for k in ("a_w", "vdv", "mtvv")} for p in iso},
-                "window_s": list(self.window), "units": "m/s^2"}
-
-    def to_dataframe(self) -> "pandas.DataFrame":
-        """Every time history as a column, indexed by t_s: N x 3 arrays as ``<name>_x/_y/_z``."""
-        import pandas as pd
-
-        n = self.t.size
-        cols: dict[str, np.ndarray] = {}
-        for name, a in self.arrays.items():
-            if name == "t" or a.ndim == 0 or a.shape[0] != n:
-                continue
-            if a.ndim == 1:
-                cols[name] = a
-            elif a.ndim == 2 and a.shape[1] == 3:
-                cols.update({f"{name}_{ax}": a[:, i] for ax, i in _AXES.items()})
-            else:
-                cols.update({f"{name}_{i}": a[:, i] for i in range(a.shape[1])})
-        return pd.DataFrame(cols, index=pd.Index(self.t, name="t_s"))
-
-    def save(self, path: str | Path) -> Path:
-        """Write the run as ``.npz`` (atomically), readable by :func:`load_run` and numpy."""
-        from ridesim.files import atomic_path
-
-        with atomic_path(path, suffix=".npz") as tmp:
-            with open(tmp, "wb") as fh:
-                np.savez(fh, **self.arrays)
-        return Path(path)
-
-
-def _saved_arrays(result: "RunResult") -> dict[str, np.ndarray]:
-    """The arrays RunResult.save writes (whatever the model records), without a file left behind."""
-    with tempfile.TemporaryDirectory(prefix="ridesim-run-") as d:
-        path = Path(d) / "run.npz"
-        result.save(path)
-        with np.load(path) as z:
-            return {k: z[k] for k in z.files}
-
-
-def run_spec(road="bar", speed_kph: float = 40.0, duration_s: float = 3.0, **options):
-    """A :class:`~ridesim.ride.run.RunSpec`; ``road``: a spec string, a table (dict) or a road .toml file.
-
-    ``options``: the other RunSpec fields (settle_s, tyre, timestep_s, ...).
+    Returns
+    -------
+    RunSpec
+        The run's settings; a bad road or setting raises :class:`UserError` here.
     """
     from ridesim import roads
     from ridesim.ride.run import RunSpec
@@ -245,20 +255,52 @@ def simulate(vehicle=None, road="bar", speed_kph: float = 40.0, duration_s: floa
              **options) -> Run:
     """One ride run (default: the paper's 10 x 10 mm bar at 40 km/h for 3 s).
 
-    ``road``: ``"bar"``, ``"bar:height_mm=10,length_mm=10"``, ``"iso8608:class=C,seed=1"``,
-    ``"crg:path=road.crg"``, a dict ``{"kind": "bar", ...}`` or a road .toml file;
-    ``options``: settle_s, tyre, timestep_s (see :class:`~ridesim.ride.run.RunSpec`);
-    ``spec``: a ready :func:`run_spec` instead of road, speed, duration and options.
+    Parameters
+    ----------
+    vehicle : Vehicle, str, Path or None
+        A :class:`~ridesim.vehicle.reader.Vehicle`, a vehicle-file path, or None for the
+        built-in paper sedan.
+    road : str, dict or Path
+        ``"bar"``, ``"bar:height_mm=10,length_mm=10"``, ``"iso8608:class=C,seed=1"``,
+        ``"crg:path=road.crg"``, a table ``{"kind": "bar", ...}`` or a road .toml file.
+    speed_kph : float
+        Forward speed (km/h).
+    duration_s : float
+        Length of the run (s).
+    spec : RunSpec, optional
+        A ready :func:`run_spec` instead of road, speed, duration and options.
+    **options
+        settle_s, tyre, timestep_s, ... (see :class:`~ridesim.ride.run.RunSpec`).
+
+    Returns
+    -------
+    Run
+        The time histories and their metrics.
     """
     from ridesim.ride import run as ride
 
     spec = spec if spec is not None else run_spec(road, speed_kph, duration_s, **options)
-    result = ride.simulate(_vehicle(vehicle), spec)
-    return Run(_saved_arrays(result), result)
+    return ride.simulate(_vehicle(vehicle), spec)
 
 
 def load_run(path: str | Path) -> Run:
-    """A saved run (``.npz`` from ``ridesim simulate -o`` or :meth:`Run.save`)."""
+    """Read a saved run.
+
+    Parameters
+    ----------
+    path : str or Path
+        A ``.npz`` file from ``ridesim simulate -o`` or :meth:`Run.save`.
+
+    Returns
+    -------
+    Run
+        The run, with the same arrays and metrics as when it was saved.
+
+    Raises
+    ------
+    UserError
+        The file cannot be read or is not a ridesim saved run.
+    """
     from ridesim.errors import UserError
 
     p = Path(path)
@@ -270,12 +312,24 @@ def load_run(path: str | Path) -> Run:
     missing = [k for k in ("t", "window", *(f"acc_{q}" for q in POSITIONS)) if k not in arrays]
     if missing:
         raise UserError(f"{p}: not a ridesim saved run: missing {', '.join(missing)}")
-    return Run(arrays)
+    return Run.from_arrays(arrays, str(p))
 
 
 # --- roads -------------------------------------------------------------------------------
 def road(spec) -> "Road":
-    """A road profile from a spec string, a table or a road .toml file; ``.height(x_m, 'left')`` in m."""
+    """A road profile.
+
+    Parameters
+    ----------
+    spec : str, dict or Path
+        A road spec string (``"bar"``, ``"iso8608:class=C,seed=1"``, ``"crg:path=road.crg"``,
+        ...), a table (``{"kind": "bar", ...}``) or a road .toml file.
+
+    Returns
+    -------
+    Road
+        The profile: ``.height(x_m, "left")`` gives the height (m) under a wheel track.
+    """
     from ridesim import roads
 
     if isinstance(spec, (str, Path)) and str(spec).endswith(".toml"):
@@ -285,11 +339,27 @@ def road(spec) -> "Road":
 
 def export_road(spec, path: str | Path, vehicle=None, du_mm: float | None = None,
                 length_m: float | None = None) -> dict:
-    """Write any road as an OpenCRG file (atomically), laid out for ``vehicle``'s tracks.
+    """Write any road as an OpenCRG file (atomically), laid out for a vehicle's tracks.
 
     Read back with ``road="crg:path=FILE"`` it gives the same heights under each wheel.
-    ``du_mm``: spacing along the road (default 2.5 mm); ``length_m``: default the road's
-    own. Returns what was written: path, road, length_m, du_m, cross_sections, v_m.
+
+    Parameters
+    ----------
+    spec : str, dict or Path
+        The road, as :func:`road` takes it.
+    path : str or Path
+        The .crg file to write.
+    vehicle : Vehicle, str, Path or None
+        Whose wheel tracks the file's long sections follow; None: the built-in paper sedan.
+    du_mm : float, optional
+        Spacing along the road (mm); default 2.5.
+    length_m : float, optional
+        Length written (m); default the road's own.
+
+    Returns
+    -------
+    dict
+        What was written: path, road, length_m, du_m, cross_sections, v_m.
     """
     from ridesim import files
     from ridesim.roads import crg
@@ -312,12 +382,43 @@ def compute_design_matrix(vehicle=None, kind: str = "sdf", axle: str = "front", 
                   progress: bool = True) -> "DesignMatrix":
     """Design matrix A_ij = dFR_i/dDP_j of one axle (rows = FRs, columns = DPs).
 
-    ``kind="sdf"``: Eq. 6, the SDF performance indices (1/mm), ``method`` "ift" (exact) or
-    "fd" (central differences, ``step_mm`` default 0.05). ``kind="ride"``: Eq. 11, mean RMSI
-    per position from +-``step_mm`` (default 1) perturbed ride runs on ``road`` at
-    ``speed_kph``, run on ``executor``; ``dps`` picks columns (e.g. "9,12,21" or "1-6");
-    ``store``: a result folder (finished runs are reused). ``progress``: a bar on a terminal.
-    The result has ``frs``, ``dps``, ``matrix`` (numpy) and ``to_dataframe()``.
+    Parameters
+    ----------
+    vehicle : Vehicle, str, Path or None
+        A :class:`~ridesim.vehicle.reader.Vehicle`, a vehicle-file path, or None for the
+        built-in paper sedan.
+    kind : str
+        ``"sdf"``: Eq. 6, the SDF performance indices (1/mm); ``"ride"``: Eq. 11, the mean
+        RMSI per position from perturbed ride runs (m/s^2/mm).
+    axle : str
+        ``"front"`` or ``"rear"``.
+    method : str
+        SDF only: ``"ift"`` (exact, implicit function theorem) or ``"fd"`` (central differences).
+    step_mm : float, optional
+        Perturbation (mm): default 0.05 for ``"fd"`` SDFs, 1 for ride runs (+- each).
+    dp_set : str, optional
+        ``"paper"`` (the paper's DPs) or ``"all"``; default the vehicle file's.
+    dps : str or list of int, optional
+        Ride only: the DP columns by number, e.g. ``"9,12,21"`` or ``"1-6"``.
+    road : str, dict or Path
+        Ride only: the road of the runs, as :func:`road` takes it.
+    speed_kph : float
+        Ride only: forward speed (km/h).
+    duration_s : float
+        Ride only: length of each run (s).
+    executor : str
+        Ride only: where the runs go (``"serial"``, ``"threads"``, ``"processes"``, ``"dask"``).
+    workers : int, optional
+        Ride only: parallel runs; default the executor's.
+    store : str or Path, optional
+        Ride only: a result folder; finished runs in it are reused.
+    progress : bool
+        A progress bar on a terminal.
+
+    Returns
+    -------
+    DesignMatrix
+        ``frs``, ``dps`` (labels), ``matrix`` (numpy, FRs x DPs), ``to_dataframe()``.
     """
     from ridesim.design import sdf_study as design
     from ridesim.studies import design_ride, sweep
@@ -345,18 +446,33 @@ def compute_design_matrix(vehicle=None, kind: str = "sdf", axle: str = "front", 
 # --- sweeps ------------------------------------------------------------------------------
 @dataclass
 class Sweep:
-    """A finished sweep: ``table`` (pandas, one row per point: inputs, outputs, status, error,
-    wall_s, key) and the :class:`~ridesim.studies.parameter_study.Outcome` behind it."""
+    """A finished sweep (:func:`run_sweep`).
+
+    Attributes
+    ----------
+    outcome : Outcome
+        The :class:`~ridesim.studies.parameter_study.Outcome` behind the table (its rows, the study).
+    table : pandas.DataFrame
+        One row per point, indexed by point: inputs, outputs, status, error, wall_s, key.
+    """
 
     outcome: "Outcome"
     table: "pandas.DataFrame"
 
     @property
     def failed(self) -> int:
+        """The number of points that failed (their ``status`` is not ``"ok"``)."""
         return self.outcome.failed
 
     def sensitivities(self) -> dict[str, dict[str, float | None]]:
-        """Linear effect of each parameter over its range on each output (the tornado chart's numbers)."""
+        """Linear effect of each parameter over its range on each output (the tornado chart's numbers).
+
+        Returns
+        -------
+        dict
+            Output -> parameter -> effect over the parameter's range (the output's units); None
+            where the points do not give one.
+        """
         from ridesim.studies import parameter_study as study
 
         return study.sensitivities(self.outcome)
@@ -366,12 +482,41 @@ def run_sweep(study: str | Path | None = None, *, vehicle=None, params=(), outpu
           samples: int | None = None, seed: int | None = None, run: dict | None = None,
           executor: str = "processes", workers: int | None = None, store: str | Path | None = None,
           scheduler: str | None = None, progress: bool = True) -> Sweep:
-    """Run a study file or a sweep given as ``params`` (``"NAME=LOW:HIGH:N"``, ``"NAME=V1,V2"``).
+    """Run a study file, or a sweep given as parameters.
 
-    ``outputs``: names such as ``"rmsi_mean.vip"``, ``"index.rear.toe"``, ``"rmsi_mean.*"``;
-    ``run``: base-run fields (road, speed_kph, duration_s, ...); ``store``: a result folder
-    (finished runs are reused); ``scheduler``: a Dask scheduler address (executor "dask").
-    ``vehicle`` here is a file path or None. ``progress``: a bar on a terminal.
+    Parameters
+    ----------
+    study : str or Path, optional
+        A study file (.toml); the keywords below add to or replace what it says.
+    vehicle : str or Path, optional
+        The vehicle file (the runs rebuild the car from it); None: the study's, else the built-in.
+    params : sequence of str
+        ``"NAME=LOW:HIGH:N"`` or ``"NAME=V1,V2"``, e.g. ``"run.speed_kph=30,50"``.
+    outputs : str or list of str, optional
+        Output names such as ``"rmsi_mean.vip"``, ``"index.rear.toe"``, ``"rmsi_mean.*"``.
+    design : str, optional
+        How the points are chosen: ``"grid"``, ``"list"``, ``"lhs"`` or ``"sobol"``; default a grid.
+    samples : int, optional
+        Points of a sampled design.
+    seed : int, optional
+        Seed of a sampled design.
+    run : dict, optional
+        Base-run fields: road, speed_kph, duration_s, ...
+    executor : str
+        ``"serial"``, ``"threads"``, ``"processes"`` or ``"dask"``.
+    workers : int, optional
+        Parallel runs; default the executor's.
+    store : str or Path, optional
+        A result folder; finished runs in it are reused.
+    scheduler : str, optional
+        A Dask scheduler address (executor ``"dask"``).
+    progress : bool
+        A progress bar on a terminal.
+
+    Returns
+    -------
+    Sweep
+        The table of points and the outcome behind it.
     """
     import pandas as pd
 

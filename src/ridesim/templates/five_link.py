@@ -5,6 +5,7 @@ lower trailing, upper lateral (UF) and upper trailing (UR). The paper's 27 DPs l
 the tenth hardpoint (upper trailing, body side). The spring/damper is not in the paper:
 it acts between a carrier point and a body point that the vehicle file states.
 """
+from ridesim.paper import sdf_design
 from ridesim.templates.base import Hardpoint, Joint, NewDP, Template
 
 _LINKS = (
@@ -35,10 +36,6 @@ TEMPLATE = Template(
     spring_points=("spring_lower", "spring_upper"),
     steering_axis=None,
     paper_dp_points=9,
-    paper_groups=(  # Table 11
-        NewDP("DP1'", (3, 6), 1, "Z of the tie rod (both ends)"),
-        NewDP("DP2'", (21, 24), 2, "Z of the upper lateral link (both ends)"),
-        NewDP("DP3'", (27, 15), 3, "Z of the upper and lower trailing links at the wheel"),
-    ),
-    paper_order=(2, 3, 1),  # Table 12
+    paper_groups=tuple(NewDP(*g) for g in sdf_design.FIVE_LINK_NEW_DPS),  # Table 11
+    paper_order=sdf_design.FIVE_LINK_DESIGN_ORDER,  # Table 12
 )
