@@ -34,6 +34,7 @@ import mujoco
 import numpy as np
 
 from ridesim.errors import UserError
+from ridesim import powertrain
 from ridesim.model import elements, fe_modal, flexbody, meshes, ring
 from ridesim.seats import layout as seat
 from ridesim.vehicle import bounds
@@ -203,6 +204,7 @@ class _Builder:
             self._speed_actuator()
         if self.fe is not None:
             fe_modal.add_modes(self, EQ_SOLREF, EQ_SOLIMP)
+        powertrain.build(self, ch)  # the powertrain out of the core; in the car, on its mounts
         self._sensors()
         s.assets = dict(self.assets)
         return s
@@ -688,7 +690,8 @@ def modal_coupling(vehicle: Vehicle) -> flexbody.ModalCoupling:
     """
     key = json.dumps([vehicle.body, vehicle.sensors,
                       [vehicle.axle(a).hardpoints["wheel_centre"] for a in ("front", "rear")],
-                      {p: s.mass_kg for p, s in vehicle.seats.items()}], sort_keys=True)
+                      {p: s.mass_kg for p, s in vehicle.seats.items()},
+                      vehicle.powertrain and vehicle.powertrain.to_dict()], sort_keys=True)
     if key not in _COUPLINGS:
         _COUPLINGS[key] = _tune_coupling(vehicle)
     return _COUPLINGS[key]

@@ -76,7 +76,8 @@ def layout(vehicle) -> list[Lump]:
         lumps.append(Lump(f"rear_{side}_end", (xr + 750.0, sign * 550.0, 400.0), 20.0))
     vip = s["vip"]
     lumps += [
-        Lump("engine", (xf - 150.0, 0.0, 350.0), 140.0),
+        # the engine, or with a [powertrain] on its mounts the cross-member its roll restrictors hang on
+        Lump("engine", (xf - 150.0, 0.0, 350.0), 140.0 if getattr(vehicle, "powertrain", None) is None else 20.0),
         Lump("driver", s["driver"], 25.0),
         Lump("passenger", s["passenger"], 25.0),
         Lump("vip", vip, 25.0),

@@ -210,6 +210,7 @@ class Vehicle:
     axles: dict[str, Axle]
     sensors: dict[str, tuple[float, float, float]]
     seats: dict[str, Any] = field(default_factory=dict)  # position -> seat (ridesim.seats)
+    powertrain: Any = None  # ridesim.powertrain.Powertrain, or None: no [powertrain]
     source: str = field(default="", compare=False)  # TOML text it was read from, if any
     origin: str = field(default="<vehicle>", compare=False)  # where it came from, for messages
     folder: Path | None = field(default=None, compare=False)  # where its relative file names are found
@@ -278,6 +279,8 @@ class Vehicle:
         out["sensors"] = {f"{k}_mm": list(v) for k, v in self.sensors.items()}
         if self.seats:
             out["seats"] = {p: seat.to_dict() for p, seat in self.seats.items()}
+        if self.powertrain is not None:
+            out["powertrain"] = self.powertrain.to_dict()
         return out
 
     def to_toml(self) -> str:
@@ -364,7 +367,7 @@ def parse(text: str, origin: str = "<vehicle>", base_dir: Path | None = None) ->
     except UserError as e:
         raise VehicleError(str(e)) from None
     rd = _Reader(origin, base_dir)
-    rd.table(doc, "", ("name", "body", "axles", "sensors"), ("seats",))
+    rd.table(doc, "", ("name", "body", "axles", "sensors"), ("seats", "powertrain"))
     name = doc["name"]
     if not isinstance(name, str) or not name.strip():
         raise rd.fail("name", name, "a non-empty string")
@@ -376,7 +379,10 @@ def parse(text: str, origin: str = "<vehicle>", base_dir: Path | None = None) ->
     from ridesim.seats import layout as seat
 
     seats = seat.read(origin, doc.get("seats"))
-    vehicle = Vehicle(name.strip(), body, axles, sensors, seats, source=text, origin=origin, folder=base_dir)
+    from ridesim import powertrain
+
+    vehicle = Vehicle(name.strip(), body, axles, sensors, seats, powertrain.read(rd, doc.get("powertrain")), source=text,
+                      origin=origin, folder=base_dir)
     _check_assembly(origin, vehicle)
     if seats and body["flex"].get("source", "lumps") != "lumps":
         raise VehicleError(f"{origin}: seats: a seat stands on a body lump; expected body.flex.source = \"lumps\"")

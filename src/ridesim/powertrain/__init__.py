@@ -1,0 +1,56 @@
+"""The powertrain on its mounts: engine and gearbox as one rigid body on rubber mounts and
+hydromounts with frequency-dependent stiffness (``[powertrain]``, docs/powertrain.md).
+
+``MOUNTS``: mount model name (a mount's ``model``) -> the object that owns its keys, its closed
+form and its MuJoCo part. The vehicle reader calls :func:`read`, the builder :func:`build`.
+"""
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ridesim import schema
+from ridesim.powertrain import assembly, hydro, layout, rubber
+from ridesim.powertrain.base import Mount, MountModel
+from ridesim.powertrain.layout import Powertrain
+from ridesim.registry import Registry
+
+__all__ = ["MOUNTS", "Mount", "MountModel", "Powertrain", "build", "modes", "read", "sweep"]
+
+#: Mount model name -> its model.
+MOUNTS: Registry[MountModel] = Registry("mount model", (rubber.Rubber(), hydro.Hydro()))
+
+
+def read(rd: schema.Reader, doc: Any) -> Powertrain | None:
+    """The vehicle file's [powertrain] table (None where it has none)."""
+    return layout.read(rd, doc, MOUNTS)
+
+
+def build(b, ch) -> None:
+    """Builder hook (``b``: the builder, as ctx: ``v``, ``spec``, ``with_suspension``,
+    ``lump_bodies``, ``node_bodies``): the core ``ch`` gives up the powertrain (the body
+    alone too, so its modes are the car's structure's); the full car gets it on its mounts."""
+    pt = getattr(b.v, "powertrain", None)
+    if pt is None:
+        return
+    assembly.take_out(ch, pt.mass_kg, np.asarray(pt.cg_mm) * 1e-3, pt.inertia, b.v.origin)
+    if b.with_suspension:
+        assembly.add(b.spec, ch, pt, MOUNTS, [*b.lump_bodies.values(), *b.node_bodies.values()])
+
+
+def modes(model) -> list[dict]:
+    """The powertrain's six modes on its mounts, body held, from a compiled car: [{"hz", "name"}]."""
+    return assembly.modes(model)
+
+
+def sweep(mount: Mount, axis: int = 2, freq_hz=assembly.RIG_FREQUENCIES_HZ) -> dict[str, list[float]]:
+    """A mount's dynamic stiffness (N/mm) and loss angle (deg) over ``freq_hz``, closed form and rig."""
+    model = MOUNTS[mount.model]
+    k = model.stiffness(mount, axis, np.asarray(freq_hz, float))
+    r = assembly.rig(mount, model, axis, freq_hz)
+    return {"frequency_hz": [float(f) for f in freq_hz],
+            "dynamic_stiffness_n_per_mm": [float(x) for x in np.abs(k) * 1e-3],
+            "loss_angle_deg": [float(x) for x in np.degrees(np.angle(k))],
+            "rig_dynamic_stiffness_n_per_mm": [float(x) for x in np.abs(r) * 1e-3],
+            "rig_loss_angle_deg": [float(x) for x in np.degrees(np.angle(r))]}
