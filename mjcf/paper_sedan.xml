@@ -27,7 +27,7 @@
     <site name="road_origin" size="0.01"/>
     <light name="sun" castshadow="false" pos="0 0 20" dir="0.282216 0.188144 -0.940721" type="directional"/>
     <body name="chassis" pos="0 0 0.0558926" quat="0.999994 0 -0.00333699 0">
-      <inertial pos="2.98853 -0.00961872 0.59305" quat="0.0261945 0.723711 0.000122948 0.689606" mass="577" diaginertia="1068.27 998.665 325.57"/>
+      <inertial pos="3.15269 -0.0176983 0.610812" quat="0.0218926 0.734718 -0.00172764 0.678017" mass="517" diaginertia="925.781 856.165 311.234"/>
       <joint name="chassis_free" type="free"/>
       <geom name="body_shell" pos="-2.57572e-14 0 -3.77476e-15" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="1" rgba="0.75 0.12 0.1 0.2" mesh="body_shell"/>
       <site name="chassis_cg" size="0.02" pos="2.856 0 0.48"/>
@@ -47,7 +47,7 @@
           <geom size="0.012 0.125" pos="-0.0075338 -0.0107626 -0.124308" quat="0.998614 -0.04311 0.030177 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.8 0.8 0.85 1"/>
           <body name="carrier_fl" pos="-0.032 -0.19 -0.531">
             <inertial pos="0 0 0" mass="14.4" diaginertia="0.12 0.12 0.06"/>
-            <joint name="strut_fl" type="slide" stiffness="28000" springref="-0.13902" damping="2800" pos="0.004 0.15 0.069" axis="0.0602704 0.0861006 0.994462"/>
+            <joint name="strut_fl" type="slide" stiffness="28000" springref="-0.139019" damping="2800" pos="0.004 0.15 0.069" axis="0.0602704 0.0861006 0.994462"/>
             <geom size="0.025 0.15" pos="0.0130406 0.162915 0.218169" quat="0.0526225 0.818097 -0.572668 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.3 0.3 0.35 1"/>
             <site name="lower_ball_joint_fl" size="0.008" pos="-0.008 0.034 -0.121"/>
             <site name="tie_rod_outer_fl" size="0.008" pos="0.131 0.069 0.009"/>
@@ -161,7 +161,7 @@
           <geom size="0.012 0.125" pos="-0.0075338 0.0107626 -0.124308" quat="0.998614 0.04311 0.030177 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.8 0.8 0.85 1"/>
           <body name="carrier_fr" pos="-0.032 0.19 -0.531">
             <inertial pos="0 0 0" mass="14.4" diaginertia="0.12 0.12 0.06"/>
-            <joint name="strut_fr" type="slide" stiffness="28000" springref="-0.139122" damping="2800" pos="0.004 -0.15 0.069" axis="0.0602704 -0.0861006 0.994462"/>
+            <joint name="strut_fr" type="slide" stiffness="28000" springref="-0.139098" damping="2800" pos="0.004 -0.15 0.069" axis="0.0602704 -0.0861006 0.994462"/>
             <geom size="0.025 0.15" pos="0.0130406 -0.162915 0.218169" quat="0.0526225 -0.818097 -0.572668 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.3 0.3 0.35 1"/>
             <site name="lower_ball_joint_fr" size="0.008" pos="-0.008 -0.034 -0.121"/>
             <site name="tie_rod_outer_fr" size="0.008" pos="0.131 -0.069 0.009"/>
@@ -262,7 +262,7 @@
         <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
       </body>
       <body name="lump_engine" pos="1.574 0 0.35">
-        <inertial pos="0 0 0" mass="140" diaginertia="0.001 0.001 0.001"/>
+        <inertial pos="0 0 0" mass="20" diaginertia="0.001 0.001 0.001"/>
         <joint name="flex_engine" type="slide"/>
         <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
       </body>
@@ -328,6 +328,96 @@
         <geom size="0.03" contype="0" conaffinity="0" group="2" rgba="0.9 0.8 0.2 1"/>
         <site name="sensor_steering" size="0.02" rgba="0.1 0.9 0.1 1"/>
       </body>
+      <body name="powertrain" pos="1.574 0.02 0.38">
+        <inertial pos="0 0 0" quat="0.668619 0.668619 -0.230106 0.230106" mass="180" diaginertia="11.7808 9.71922 7"/>
+        <joint name="powertrain_x" type="slide" axis="1 0 0"/>
+        <joint name="powertrain_y" type="slide" axis="0 1 0"/>
+        <joint name="powertrain_z" type="slide"/>
+        <joint name="powertrain_rx" axis="1 0 0"/>
+        <joint name="powertrain_ry" axis="0 1 0"/>
+        <joint name="powertrain_rz"/>
+        <geom name="powertrain_shape" size="0.232737 0.347611 0.25" type="box" contype="0" conaffinity="0" group="1" rgba="0.35 0.37 0.4 1"/>
+        <site name="mount_engine_right" size="0.015" pos="-0.014 0.42 0.14" rgba="0.9 0.4 0.1 1"/>
+        <site name="mount_gearbox_left" size="0.015" pos="0.016 -0.44 0.12" rgba="0.9 0.4 0.1 1"/>
+        <site name="mount_front_roll" size="0.015" pos="-0.334 -0.02 -0.08" rgba="0.9 0.4 0.1 1"/>
+        <site name="mount_rear_roll" size="0.015" pos="0.326 -0.02 -0.12" rgba="0.9 0.4 0.1 1"/>
+      </body>
+      <body name="mount_engine_right_z_track">
+        <inertial pos="0 0 0" mass="1e-06" diaginertia="1e-09 1e-09 1e-09"/>
+        <joint name="mount_engine_right_z_track" type="slide" stiffness="20000" springref="0.00279624" armature="45" damping="4000"/>
+      </body>
+      <body name="mount_gearbox_left_x_maxwell_1">
+        <inertial pos="0 0 0" mass="1e-06" diaginertia="1e-09 1e-09 1e-09"/>
+        <joint name="mount_gearbox_left_x_maxwell_1" type="slide" armature="1e-06" damping="93.4342"/>
+      </body>
+      <body name="mount_gearbox_left_x_maxwell_2">
+        <inertial pos="0 0 0" mass="1e-06" diaginertia="1e-09 1e-09 1e-09"/>
+        <joint name="mount_gearbox_left_x_maxwell_2" type="slide" armature="1e-06" damping="3672.24"/>
+      </body>
+      <body name="mount_gearbox_left_y_maxwell_1">
+        <inertial pos="0 0 0" mass="1e-06" diaginertia="1e-09 1e-09 1e-09"/>
+        <joint name="mount_gearbox_left_y_maxwell_1" type="slide" armature="1e-06" damping="93.4342"/>
+      </body>
+      <body name="mount_gearbox_left_y_maxwell_2">
+        <inertial pos="0 0 0" mass="1e-06" diaginertia="1e-09 1e-09 1e-09"/>
+        <joint name="mount_gearbox_left_y_maxwell_2" type="slide" armature="1e-06" damping="3672.24"/>
+      </body>
+      <body name="mount_gearbox_left_z_maxwell_1">
+        <inertial pos="0 0 0" mass="1e-06" diaginertia="1e-09 1e-09 1e-09"/>
+        <joint name="mount_gearbox_left_z_maxwell_1" type="slide" armature="1e-06" damping="237.832"/>
+      </body>
+      <body name="mount_gearbox_left_z_maxwell_2">
+        <inertial pos="0 0 0" mass="1e-06" diaginertia="1e-09 1e-09 1e-09"/>
+        <joint name="mount_gearbox_left_z_maxwell_2" type="slide" armature="1e-06" damping="9347.53"/>
+      </body>
+      <body name="mount_front_roll_x_maxwell_1">
+        <inertial pos="0 0 0" mass="1e-06" diaginertia="1e-09 1e-09 1e-09"/>
+        <joint name="mount_front_roll_x_maxwell_1" type="slide" armature="1e-06" damping="67.9521"/>
+      </body>
+      <body name="mount_front_roll_x_maxwell_2">
+        <inertial pos="0 0 0" mass="1e-06" diaginertia="1e-09 1e-09 1e-09"/>
+        <joint name="mount_front_roll_x_maxwell_2" type="slide" armature="1e-06" damping="2670.72"/>
+      </body>
+      <body name="mount_front_roll_y_maxwell_1">
+        <inertial pos="0 0 0" mass="1e-06" diaginertia="1e-09 1e-09 1e-09"/>
+        <joint name="mount_front_roll_y_maxwell_1" type="slide" armature="1e-06" damping="25.482"/>
+      </body>
+      <body name="mount_front_roll_y_maxwell_2">
+        <inertial pos="0 0 0" mass="1e-06" diaginertia="1e-09 1e-09 1e-09"/>
+        <joint name="mount_front_roll_y_maxwell_2" type="slide" armature="1e-06" damping="1001.52"/>
+      </body>
+      <body name="mount_front_roll_z_maxwell_1">
+        <inertial pos="0 0 0" mass="1e-06" diaginertia="1e-09 1e-09 1e-09"/>
+        <joint name="mount_front_roll_z_maxwell_1" type="slide" armature="1e-06" damping="25.482"/>
+      </body>
+      <body name="mount_front_roll_z_maxwell_2">
+        <inertial pos="0 0 0" mass="1e-06" diaginertia="1e-09 1e-09 1e-09"/>
+        <joint name="mount_front_roll_z_maxwell_2" type="slide" armature="1e-06" damping="1001.52"/>
+      </body>
+      <body name="mount_rear_roll_x_maxwell_1">
+        <inertial pos="0 0 0" mass="1e-06" diaginertia="1e-09 1e-09 1e-09"/>
+        <joint name="mount_rear_roll_x_maxwell_1" type="slide" armature="1e-06" damping="127.41"/>
+      </body>
+      <body name="mount_rear_roll_x_maxwell_2">
+        <inertial pos="0 0 0" mass="1e-06" diaginertia="1e-09 1e-09 1e-09"/>
+        <joint name="mount_rear_roll_x_maxwell_2" type="slide" armature="1e-06" damping="5007.6"/>
+      </body>
+      <body name="mount_rear_roll_y_maxwell_1">
+        <inertial pos="0 0 0" mass="1e-06" diaginertia="1e-09 1e-09 1e-09"/>
+        <joint name="mount_rear_roll_y_maxwell_1" type="slide" armature="1e-06" damping="25.482"/>
+      </body>
+      <body name="mount_rear_roll_y_maxwell_2">
+        <inertial pos="0 0 0" mass="1e-06" diaginertia="1e-09 1e-09 1e-09"/>
+        <joint name="mount_rear_roll_y_maxwell_2" type="slide" armature="1e-06" damping="1001.52"/>
+      </body>
+      <body name="mount_rear_roll_z_maxwell_1">
+        <inertial pos="0 0 0" mass="1e-06" diaginertia="1e-09 1e-09 1e-09"/>
+        <joint name="mount_rear_roll_z_maxwell_1" type="slide" armature="1e-06" damping="25.482"/>
+      </body>
+      <body name="mount_rear_roll_z_maxwell_2">
+        <inertial pos="0 0 0" mass="1e-06" diaginertia="1e-09 1e-09 1e-09"/>
+        <joint name="mount_rear_roll_z_maxwell_2" type="slide" armature="1e-06" damping="1001.52"/>
+      </body>
     </body>
     <body name="road_anchor_fl" pos="1.72441 -0.772 0" mocap="true">
       <site name="road_anchor_fl" size="0.01" group="5"/>
@@ -345,259 +435,259 @@
 
   <tendon>
     <fixed name="body_mode_1" stiffness="19281.7" damping="5.55434" springlength="0">
-      <joint joint="flex_front_left_mount" coef="2.03874"/>
-      <joint joint="flex_rear_left_mount" coef="-1.87884"/>
-      <joint joint="flex_front_left_end" coef="1.65151"/>
-      <joint joint="flex_rear_left_end" coef="-1.77948"/>
-      <joint joint="flex_front_right_mount" coef="-2.13436"/>
-      <joint joint="flex_rear_right_mount" coef="1.84541"/>
-      <joint joint="flex_front_right_end" coef="-1.70022"/>
-      <joint joint="flex_rear_right_end" coef="1.76994"/>
-      <joint joint="flex_engine" coef="-0.153752"/>
-      <joint joint="flex_driver" coef="0.166713"/>
-      <joint joint="flex_passenger" coef="-0.206974"/>
-      <joint joint="flex_vip" coef="0.435809"/>
-      <joint joint="flex_rear_left_seat" coef="-0.465316"/>
-      <joint joint="flex_floor" coef="0.621408"/>
-      <joint joint="flex_steering" coef="0.231709"/>
+      <joint joint="flex_front_left_mount" coef="2.01864"/>
+      <joint joint="flex_rear_left_mount" coef="-1.87774"/>
+      <joint joint="flex_front_left_end" coef="1.64033"/>
+      <joint joint="flex_rear_left_end" coef="-1.77636"/>
+      <joint joint="flex_front_right_mount" coef="-2.15495"/>
+      <joint joint="flex_rear_right_mount" coef="1.84722"/>
+      <joint joint="flex_front_right_end" coef="-1.71183"/>
+      <joint joint="flex_rear_right_end" coef="1.7737"/>
+      <joint joint="flex_engine" coef="-0.031551"/>
+      <joint joint="flex_driver" coef="0.160275"/>
+      <joint joint="flex_passenger" coef="-0.213399"/>
+      <joint joint="flex_vip" coef="0.433559"/>
+      <joint joint="flex_rear_left_seat" coef="-0.467778"/>
+      <joint joint="flex_floor" coef="0.611032"/>
+      <joint joint="flex_steering" coef="0.227665"/>
     </fixed>
     <fixed name="body_mode_2" stiffness="22815.4" damping="6.04191" springlength="0">
-      <joint joint="flex_front_left_mount" coef="0.588887"/>
-      <joint joint="flex_rear_left_mount" coef="0.61956"/>
-      <joint joint="flex_front_left_end" coef="1.59622"/>
-      <joint joint="flex_rear_left_end" coef="1.90687"/>
-      <joint joint="flex_front_right_mount" coef="0.452313"/>
-      <joint joint="flex_rear_right_mount" coef="0.667882"/>
-      <joint joint="flex_front_right_end" coef="1.49741"/>
-      <joint joint="flex_rear_right_end" coef="1.96532"/>
-      <joint joint="flex_engine" coef="3.42188"/>
-      <joint joint="flex_driver" coef="-0.992097"/>
-      <joint joint="flex_passenger" coef="-1.01948"/>
-      <joint joint="flex_vip" coef="-0.721724"/>
-      <joint joint="flex_rear_left_seat" coef="-0.723395"/>
-      <joint joint="flex_floor" coef="-0.724247"/>
-      <joint joint="flex_steering" coef="-0.316648"/>
+      <joint joint="flex_front_left_mount" coef="0.825449"/>
+      <joint joint="flex_rear_left_mount" coef="0.646094"/>
+      <joint joint="flex_front_left_end" coef="1.79356"/>
+      <joint joint="flex_rear_left_end" coef="1.97921"/>
+      <joint joint="flex_front_right_mount" coef="0.691424"/>
+      <joint joint="flex_rear_right_mount" coef="0.681459"/>
+      <joint joint="flex_front_right_end" coef="1.69838"/>
+      <joint joint="flex_rear_right_end" coef="2.02712"/>
+      <joint joint="flex_engine" coef="0.613684"/>
+      <joint joint="flex_driver" coef="-0.977235"/>
+      <joint joint="flex_passenger" coef="-1.00659"/>
+      <joint joint="flex_vip" coef="-0.737131"/>
+      <joint joint="flex_rear_left_seat" coef="-0.734212"/>
+      <joint joint="flex_floor" coef="-0.655321"/>
+      <joint joint="flex_steering" coef="-0.291558"/>
     </fixed>
     <fixed name="body_mode_3" stiffness="30686.4" damping="7.00701" springlength="0">
-      <joint joint="flex_front_left_mount" coef="1.95218"/>
-      <joint joint="flex_rear_left_mount" coef="0.0060427"/>
-      <joint joint="flex_front_left_end" coef="-1.68166"/>
-      <joint joint="flex_rear_left_end" coef="0.143261"/>
-      <joint joint="flex_front_right_mount" coef="-2.21395"/>
-      <joint joint="flex_rear_right_mount" coef="-0.0112267"/>
-      <joint joint="flex_front_right_end" coef="1.75639"/>
-      <joint joint="flex_rear_right_end" coef="0.145402"/>
-      <joint joint="flex_engine" coef="-0.279233"/>
-      <joint joint="flex_driver" coef="1.67577"/>
-      <joint joint="flex_passenger" coef="-1.98342"/>
-      <joint joint="flex_vip" coef="-0.0144918"/>
-      <joint joint="flex_rear_left_seat" coef="-0.205603"/>
-      <joint joint="flex_floor" coef="2.11542"/>
-      <joint joint="flex_steering" coef="0.859214"/>
+      <joint joint="flex_front_left_mount" coef="1.89893"/>
+      <joint joint="flex_rear_left_mount" coef="0.00820503"/>
+      <joint joint="flex_front_left_end" coef="-1.71937"/>
+      <joint joint="flex_rear_left_end" coef="0.145771"/>
+      <joint joint="flex_front_right_mount" coef="-2.27886"/>
+      <joint joint="flex_rear_right_mount" coef="-0.0096176"/>
+      <joint joint="flex_front_right_end" coef="1.71843"/>
+      <joint joint="flex_rear_right_end" coef="0.147981"/>
+      <joint joint="flex_engine" coef="-0.0686478"/>
+      <joint joint="flex_driver" coef="1.66327"/>
+      <joint joint="flex_passenger" coef="-1.99938"/>
+      <joint joint="flex_vip" coef="-0.0152346"/>
+      <joint joint="flex_rear_left_seat" coef="-0.212468"/>
+      <joint joint="flex_floor" coef="2.09251"/>
+      <joint joint="flex_steering" coef="0.850429"/>
     </fixed>
     <fixed name="body_mode_4" stiffness="49528.7" damping="8.90202" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-1.81782"/>
-      <joint joint="flex_rear_left_mount" coef="-0.189898"/>
-      <joint joint="flex_front_left_end" coef="1.0957"/>
-      <joint joint="flex_rear_left_end" coef="0.0633265"/>
-      <joint joint="flex_front_right_mount" coef="1.74944"/>
-      <joint joint="flex_rear_right_mount" coef="0.201989"/>
-      <joint joint="flex_front_right_end" coef="-1.0828"/>
-      <joint joint="flex_rear_right_end" coef="0.0147423"/>
-      <joint joint="flex_engine" coef="-0.0776895"/>
-      <joint joint="flex_driver" coef="1.98237"/>
-      <joint joint="flex_passenger" coef="-2.05438"/>
-      <joint joint="flex_vip" coef="-2.19202"/>
-      <joint joint="flex_rear_left_seat" coef="2.14477"/>
-      <joint joint="flex_floor" coef="0.454127"/>
-      <joint joint="flex_steering" coef="0.258788"/>
+      <joint joint="flex_front_left_mount" coef="-1.83031"/>
+      <joint joint="flex_rear_left_mount" coef="-0.18934"/>
+      <joint joint="flex_front_left_end" coef="1.08554"/>
+      <joint joint="flex_rear_left_end" coef="0.0629136"/>
+      <joint joint="flex_front_right_mount" coef="1.73437"/>
+      <joint joint="flex_rear_right_mount" coef="0.202093"/>
+      <joint joint="flex_front_right_end" coef="-1.09179"/>
+      <joint joint="flex_rear_right_end" coef="0.0143856"/>
+      <joint joint="flex_engine" coef="-0.0179513"/>
+      <joint joint="flex_driver" coef="1.981"/>
+      <joint joint="flex_passenger" coef="-2.05817"/>
+      <joint joint="flex_vip" coef="-2.18983"/>
+      <joint joint="flex_rear_left_seat" coef="2.14195"/>
+      <joint joint="flex_floor" coef="0.450276"/>
+      <joint joint="flex_steering" coef="0.257372"/>
     </fixed>
     <fixed name="body_mode_5" stiffness="70638.3" damping="10.6311" springlength="0">
-      <joint joint="flex_front_left_mount" coef="2.4339"/>
-      <joint joint="flex_rear_left_mount" coef="-0.220838"/>
-      <joint joint="flex_front_left_end" coef="-0.558963"/>
-      <joint joint="flex_rear_left_end" coef="-0.0514997"/>
-      <joint joint="flex_front_right_mount" coef="-2.28602"/>
-      <joint joint="flex_rear_right_mount" coef="0.2431"/>
-      <joint joint="flex_front_right_end" coef="0.506173"/>
-      <joint joint="flex_rear_right_end" coef="-0.109016"/>
-      <joint joint="flex_engine" coef="0.150194"/>
-      <joint joint="flex_driver" coef="-1.04644"/>
-      <joint joint="flex_passenger" coef="1.23332"/>
-      <joint joint="flex_vip" coef="-2.4971"/>
-      <joint joint="flex_rear_left_seat" coef="2.63704"/>
-      <joint joint="flex_floor" coef="-1.23106"/>
-      <joint joint="flex_steering" coef="-0.547178"/>
+      <joint joint="flex_front_left_mount" coef="2.46578"/>
+      <joint joint="flex_rear_left_mount" coef="-0.22217"/>
+      <joint joint="flex_front_left_end" coef="-0.536406"/>
+      <joint joint="flex_rear_left_end" coef="-0.0548075"/>
+      <joint joint="flex_front_right_mount" coef="-2.24563"/>
+      <joint joint="flex_rear_right_mount" coef="0.24181"/>
+      <joint joint="flex_front_right_end" coef="0.52715"/>
+      <joint joint="flex_rear_right_end" coef="-0.11233"/>
+      <joint joint="flex_engine" coef="0.0387761"/>
+      <joint joint="flex_driver" coef="-1.04103"/>
+      <joint joint="flex_passenger" coef="1.24803"/>
+      <joint joint="flex_vip" coef="-2.49394"/>
+      <joint joint="flex_rear_left_seat" coef="2.64067"/>
+      <joint joint="flex_floor" coef="-1.21948"/>
+      <joint joint="flex_steering" coef="-0.542821"/>
     </fixed>
     <fixed name="body_mode_6" stiffness="90579.7" damping="12.0386" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-1.63264"/>
-      <joint joint="flex_rear_left_mount" coef="-0.102465"/>
-      <joint joint="flex_front_left_end" coef="-1.41985"/>
-      <joint joint="flex_rear_left_end" coef="-2.39544"/>
-      <joint joint="flex_front_right_mount" coef="1.69578"/>
-      <joint joint="flex_rear_right_mount" coef="0.0725951"/>
-      <joint joint="flex_front_right_end" coef="1.41846"/>
-      <joint joint="flex_rear_right_end" coef="2.32124"/>
-      <joint joint="flex_engine" coef="0.0792253"/>
-      <joint joint="flex_driver" coef="-0.00741612"/>
-      <joint joint="flex_passenger" coef="0.0609455"/>
-      <joint joint="flex_vip" coef="-0.494778"/>
-      <joint joint="flex_rear_left_seat" coef="0.523065"/>
-      <joint joint="flex_floor" coef="-0.413057"/>
-      <joint joint="flex_steering" coef="-0.148933"/>
+      <joint joint="flex_front_left_mount" coef="-1.6156"/>
+      <joint joint="flex_rear_left_mount" coef="-0.0926372"/>
+      <joint joint="flex_front_left_end" coef="-1.40858"/>
+      <joint joint="flex_rear_left_end" coef="-2.39116"/>
+      <joint joint="flex_front_right_mount" coef="1.69831"/>
+      <joint joint="flex_rear_right_mount" coef="0.0627763"/>
+      <joint joint="flex_front_right_end" coef="1.42406"/>
+      <joint joint="flex_rear_right_end" coef="2.32176"/>
+      <joint joint="flex_engine" coef="0.0165077"/>
+      <joint joint="flex_driver" coef="-0.00236031"/>
+      <joint joint="flex_passenger" coef="0.0563497"/>
+      <joint joint="flex_vip" coef="-0.501793"/>
+      <joint joint="flex_rear_left_seat" coef="0.528025"/>
+      <joint joint="flex_floor" coef="-0.405538"/>
+      <joint joint="flex_steering" coef="-0.146002"/>
     </fixed>
     <fixed name="body_mode_7" stiffness="127008" damping="14.2553" springlength="0">
-      <joint joint="flex_front_left_mount" coef="0.744796"/>
-      <joint joint="flex_rear_left_mount" coef="3.96994"/>
-      <joint joint="flex_front_left_end" coef="0.667208"/>
-      <joint joint="flex_rear_left_end" coef="-0.982633"/>
-      <joint joint="flex_front_right_mount" coef="-0.775101"/>
-      <joint joint="flex_rear_right_mount" coef="-3.94793"/>
-      <joint joint="flex_front_right_end" coef="-0.670609"/>
-      <joint joint="flex_rear_right_end" coef="1.01941"/>
-      <joint joint="flex_engine" coef="-0.0409347"/>
-      <joint joint="flex_driver" coef="-0.0237517"/>
-      <joint joint="flex_passenger" coef="0.00312011"/>
-      <joint joint="flex_vip" coef="0.0251407"/>
-      <joint joint="flex_rear_left_seat" coef="-0.0326331"/>
-      <joint joint="flex_floor" coef="0.171178"/>
-      <joint joint="flex_steering" coef="0.0604343"/>
+      <joint joint="flex_front_left_mount" coef="0.738682"/>
+      <joint joint="flex_rear_left_mount" coef="3.96669"/>
+      <joint joint="flex_front_left_end" coef="0.66366"/>
+      <joint joint="flex_rear_left_end" coef="-0.983589"/>
+      <joint joint="flex_front_right_mount" coef="-0.776375"/>
+      <joint joint="flex_rear_right_mount" coef="-3.94485"/>
+      <joint joint="flex_front_right_end" coef="-0.674848"/>
+      <joint joint="flex_rear_right_end" coef="1.01674"/>
+      <joint joint="flex_engine" coef="-0.00794497"/>
+      <joint joint="flex_driver" coef="-0.0265399"/>
+      <joint joint="flex_passenger" coef="0.00713903"/>
+      <joint joint="flex_vip" coef="0.0309907"/>
+      <joint joint="flex_rear_left_seat" coef="-0.0366027"/>
+      <joint joint="flex_floor" coef="0.167999"/>
+      <joint joint="flex_steering" coef="0.0591677"/>
     </fixed>
     <fixed name="body_mode_8" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="4.49852"/>
-      <joint joint="flex_rear_left_mount" coef="-0.0586347"/>
-      <joint joint="flex_front_left_end" coef="-0.597891"/>
-      <joint joint="flex_rear_left_end" coef="-0.181764"/>
-      <joint joint="flex_front_right_mount" coef="4.09101"/>
-      <joint joint="flex_rear_right_mount" coef="-0.0900433"/>
-      <joint joint="flex_front_right_end" coef="-0.533686"/>
-      <joint joint="flex_rear_right_end" coef="-0.17787"/>
-      <joint joint="flex_engine" coef="-2.56102"/>
-      <joint joint="flex_driver" coef="0.376018"/>
-      <joint joint="flex_passenger" coef="-0.514631"/>
-      <joint joint="flex_vip" coef="0.186092"/>
-      <joint joint="flex_rear_left_seat" coef="-0.16149"/>
-      <joint joint="flex_floor" coef="-0.902357"/>
-      <joint joint="flex_steering" coef="-0.283985"/>
+      <joint joint="flex_front_left_mount" coef="4.32629"/>
+      <joint joint="flex_rear_left_mount" coef="-0.0765707"/>
+      <joint joint="flex_front_left_end" coef="-0.909282"/>
+      <joint joint="flex_rear_left_end" coef="-0.252593"/>
+      <joint joint="flex_front_right_mount" coef="3.86537"/>
+      <joint joint="flex_rear_right_mount" coef="-0.112102"/>
+      <joint joint="flex_front_right_end" coef="-0.836658"/>
+      <joint joint="flex_rear_right_end" coef="-0.248188"/>
+      <joint joint="flex_engine" coef="-0.569734"/>
+      <joint joint="flex_driver" coef="0.386862"/>
+      <joint joint="flex_passenger" coef="-0.62082"/>
+      <joint joint="flex_vip" coef="0.214331"/>
+      <joint joint="flex_rear_left_seat" coef="-0.178878"/>
+      <joint joint="flex_floor" coef="-1.01878"/>
+      <joint joint="flex_steering" coef="-0.323304"/>
     </fixed>
     <fixed name="body_mode_9" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="1.78611e-17"/>
-      <joint joint="flex_rear_left_mount" coef="4.00511"/>
-      <joint joint="flex_front_left_end" coef="-0.156053"/>
-      <joint joint="flex_rear_left_end" coef="-0.883428"/>
-      <joint joint="flex_front_right_mount" coef="-0.0406683"/>
-      <joint joint="flex_rear_right_mount" coef="4.00196"/>
-      <joint joint="flex_front_right_end" coef="-0.149634"/>
-      <joint joint="flex_rear_right_end" coef="-0.883038"/>
-      <joint joint="flex_engine" coef="-0.417578"/>
-      <joint joint="flex_driver" coef="-0.0123144"/>
-      <joint joint="flex_passenger" coef="-0.101873"/>
-      <joint joint="flex_vip" coef="-0.269309"/>
-      <joint joint="flex_rear_left_seat" coef="-0.304161"/>
-      <joint joint="flex_floor" coef="-0.0860918"/>
-      <joint joint="flex_steering" coef="-0.0328978"/>
+      <joint joint="flex_front_left_mount" coef="4.7348e-19"/>
+      <joint joint="flex_rear_left_mount" coef="3.99944"/>
+      <joint joint="flex_front_left_end" coef="-0.190695"/>
+      <joint joint="flex_rear_left_end" coef="-0.913474"/>
+      <joint joint="flex_front_right_mount" coef="-0.0419304"/>
+      <joint joint="flex_rear_right_mount" coef="3.99619"/>
+      <joint joint="flex_front_right_end" coef="-0.184078"/>
+      <joint joint="flex_rear_right_end" coef="-0.913072"/>
+      <joint joint="flex_engine" coef="-0.0761175"/>
+      <joint joint="flex_driver" coef="-0.00191658"/>
+      <joint joint="flex_passenger" coef="-0.0941666"/>
+      <joint joint="flex_vip" coef="-0.261286"/>
+      <joint joint="flex_rear_left_seat" coef="-0.297198"/>
+      <joint joint="flex_floor" coef="-0.0892813"/>
+      <joint joint="flex_steering" coef="-0.0333232"/>
     </fixed>
     <fixed name="body_mode_10" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-4.56688e-16"/>
-      <joint joint="flex_rear_left_mount" coef="1.79892e-16"/>
-      <joint joint="flex_front_left_end" coef="2.50525"/>
-      <joint joint="flex_rear_left_end" coef="-1.09288"/>
-      <joint joint="flex_front_right_mount" coef="0.0373346"/>
-      <joint joint="flex_rear_right_mount" coef="0.00295563"/>
-      <joint joint="flex_front_right_end" coef="2.49931"/>
-      <joint joint="flex_rear_right_end" coef="-1.09325"/>
-      <joint joint="flex_engine" coef="-5.01732"/>
-      <joint joint="flex_driver" coef="0.364299"/>
-      <joint joint="flex_passenger" coef="0.449444"/>
-      <joint joint="flex_vip" coef="0.383812"/>
-      <joint joint="flex_rear_left_seat" coef="0.41652"/>
-      <joint joint="flex_floor" coef="0.0618401"/>
-      <joint joint="flex_steering" coef="0.0499837"/>
+      <joint joint="flex_front_left_mount" coef="1.33871e-16"/>
+      <joint joint="flex_rear_left_mount" coef="1.53e-16"/>
+      <joint joint="flex_front_left_end" coef="2.16767"/>
+      <joint joint="flex_rear_left_end" coef="-1.50407"/>
+      <joint joint="flex_front_right_mount" coef="-0.0889361"/>
+      <joint joint="flex_rear_right_mount" coef="-0.00677265"/>
+      <joint joint="flex_front_right_end" coef="2.18161"/>
+      <joint joint="flex_rear_right_end" coef="-1.50323"/>
+      <joint joint="flex_engine" coef="-1.28338"/>
+      <joint joint="flex_driver" coef="0.500672"/>
+      <joint joint="flex_passenger" coef="0.310023"/>
+      <joint joint="flex_vip" coef="0.533486"/>
+      <joint joint="flex_rear_left_seat" coef="0.458537"/>
+      <joint joint="flex_floor" coef="-0.218821"/>
+      <joint joint="flex_steering" coef="-0.0367954"/>
     </fixed>
     <fixed name="body_mode_11" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="5.13799e-16"/>
-      <joint joint="flex_rear_left_mount" coef="-3.53307e-16"/>
-      <joint joint="flex_front_left_end" coef="8.41939e-17"/>
-      <joint joint="flex_rear_left_end" coef="1.65031"/>
-      <joint joint="flex_front_right_mount" coef="0.208998"/>
-      <joint joint="flex_rear_right_mount" coef="0.0163087"/>
-      <joint joint="flex_front_right_end" coef="-0.0330908"/>
-      <joint joint="flex_rear_right_end" coef="1.64828"/>
-      <joint joint="flex_engine" coef="-6.8027"/>
-      <joint joint="flex_driver" coef="0.929428"/>
-      <joint joint="flex_passenger" coef="1.39531"/>
-      <joint joint="flex_vip" coef="0.288183"/>
-      <joint joint="flex_rear_left_seat" coef="0.468662"/>
-      <joint joint="flex_floor" coef="0.409352"/>
-      <joint joint="flex_steering" coef="0.207125"/>
+      <joint joint="flex_front_left_mount" coef="1.15798e-16"/>
+      <joint joint="flex_rear_left_mount" coef="-1.77638e-16"/>
+      <joint joint="flex_front_left_end" coef="2.67799e-16"/>
+      <joint joint="flex_rear_left_end" coef="1.12388"/>
+      <joint joint="flex_front_right_mount" coef="0.121775"/>
+      <joint joint="flex_rear_right_mount" coef="0.00972887"/>
+      <joint joint="flex_front_right_end" coef="-0.0194641"/>
+      <joint joint="flex_rear_right_end" coef="1.12268"/>
+      <joint joint="flex_engine" coef="-2.68146"/>
+      <joint joint="flex_driver" coef="1.80508"/>
+      <joint joint="flex_passenger" coef="2.08682"/>
+      <joint joint="flex_vip" coef="0.865696"/>
+      <joint joint="flex_rear_left_seat" coef="0.97336"/>
+      <joint joint="flex_floor" coef="0.178106"/>
+      <joint joint="flex_steering" coef="0.190183"/>
     </fixed>
     <fixed name="body_mode_12" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-1.68638e-16"/>
-      <joint joint="flex_rear_left_mount" coef="-6.10479e-17"/>
-      <joint joint="flex_front_left_end" coef="1.01629e-16"/>
-      <joint joint="flex_rear_left_end" coef="1.85754e-17"/>
-      <joint joint="flex_front_right_mount" coef="1.64858"/>
-      <joint joint="flex_rear_right_mount" coef="0.126937"/>
-      <joint joint="flex_front_right_end" coef="-0.259639"/>
-      <joint joint="flex_rear_right_end" coef="-0.0157371"/>
-      <joint joint="flex_engine" coef="-0.136666"/>
-      <joint joint="flex_driver" coef="-2.24225"/>
-      <joint joint="flex_passenger" coef="1.35516"/>
-      <joint joint="flex_vip" coef="-0.95901"/>
-      <joint joint="flex_rear_left_seat" coef="0.445736"/>
-      <joint joint="flex_floor" coef="3.68395"/>
-      <joint joint="flex_steering" coef="1.11034"/>
+      <joint joint="flex_front_left_mount" coef="-4.81522e-16"/>
+      <joint joint="flex_rear_left_mount" coef="1.10728e-16"/>
+      <joint joint="flex_front_left_end" coef="1.82093e-16"/>
+      <joint joint="flex_rear_left_end" coef="1.13647e-16"/>
+      <joint joint="flex_front_right_mount" coef="1.63404"/>
+      <joint joint="flex_rear_right_mount" coef="0.125816"/>
+      <joint joint="flex_front_right_end" coef="-0.257348"/>
+      <joint joint="flex_rear_right_end" coef="-0.0155981"/>
+      <joint joint="flex_engine" coef="-0.151364"/>
+      <joint joint="flex_driver" coef="-2.2382"/>
+      <joint joint="flex_passenger" coef="1.32739"/>
+      <joint joint="flex_vip" coef="-0.94554"/>
+      <joint joint="flex_rear_left_seat" coef="0.446796"/>
+      <joint joint="flex_floor" coef="3.65201"/>
+      <joint joint="flex_steering" coef="1.09992"/>
     </fixed>
     <fixed name="body_mode_13" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-3.30421e-17"/>
-      <joint joint="flex_rear_left_mount" coef="3.55793e-17"/>
-      <joint joint="flex_front_left_end" coef="3.63898e-17"/>
-      <joint joint="flex_rear_left_end" coef="-1.08287e-16"/>
-      <joint joint="flex_front_right_mount" coef="-4.81452e-17"/>
-      <joint joint="flex_rear_right_mount" coef="0.00986515"/>
-      <joint joint="flex_front_right_end" coef="-0.0079901"/>
-      <joint joint="flex_rear_right_end" coef="-0.00122303"/>
-      <joint joint="flex_engine" coef="0.178702"/>
-      <joint joint="flex_driver" coef="-0.281529"/>
-      <joint joint="flex_passenger" coef="0.166674"/>
-      <joint joint="flex_vip" coef="-0.088874"/>
-      <joint joint="flex_rear_left_seat" coef="0.020298"/>
-      <joint joint="flex_floor" coef="-2.63157"/>
-      <joint joint="flex_steering" coef="3.02769"/>
+      <joint joint="flex_front_left_mount" coef="8.02122e-17"/>
+      <joint joint="flex_rear_left_mount" coef="-4.4923e-17"/>
+      <joint joint="flex_front_left_end" coef="3.82965e-17"/>
+      <joint joint="flex_rear_left_end" coef="-7.0891e-17"/>
+      <joint joint="flex_front_right_mount" coef="-1.6645e-16"/>
+      <joint joint="flex_rear_right_mount" coef="0.00986103"/>
+      <joint joint="flex_front_right_end" coef="-0.00798676"/>
+      <joint joint="flex_rear_right_end" coef="-0.00122252"/>
+      <joint joint="flex_engine" coef="0.100587"/>
+      <joint joint="flex_driver" coef="-0.327772"/>
+      <joint joint="flex_passenger" coef="0.120244"/>
+      <joint joint="flex_vip" coef="-0.114894"/>
+      <joint joint="flex_rear_left_seat" coef="-0.00576768"/>
+      <joint joint="flex_floor" coef="-2.63047"/>
+      <joint joint="flex_steering" coef="3.02642"/>
     </fixed>
     <fixed name="body_mode_14" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-1.28314e-16"/>
-      <joint joint="flex_rear_left_mount" coef="1.85477e-16"/>
-      <joint joint="flex_front_left_end" coef="3.18898e-16"/>
-      <joint joint="flex_rear_left_end" coef="1.79672e-16"/>
-      <joint joint="flex_front_right_mount" coef="-1.13625e-16"/>
-      <joint joint="flex_rear_right_mount" coef="-2.57922e-16"/>
-      <joint joint="flex_front_right_end" coef="3.24669e-16"/>
-      <joint joint="flex_rear_right_end" coef="9.22076e-17"/>
-      <joint joint="flex_engine" coef="4.09082"/>
-      <joint joint="flex_driver" coef="2.41399"/>
-      <joint joint="flex_passenger" coef="2.41399"/>
-      <joint joint="flex_vip" coef="1.39217"/>
-      <joint joint="flex_rear_left_seat" coef="1.39217"/>
-      <joint joint="flex_floor" coef="3.54169e-15"/>
-      <joint joint="flex_steering" coef="-5.59137e-15"/>
+      <joint joint="flex_front_left_mount" coef="1.24074e-16"/>
+      <joint joint="flex_rear_left_mount" coef="2.82952e-17"/>
+      <joint joint="flex_front_left_end" coef="-1.21643e-16"/>
+      <joint joint="flex_rear_left_end" coef="2.16436e-16"/>
+      <joint joint="flex_front_right_mount" coef="-2.28408e-17"/>
+      <joint joint="flex_rear_right_mount" coef="-2.61227e-17"/>
+      <joint joint="flex_front_right_end" coef="-2.18441e-16"/>
+      <joint joint="flex_rear_right_end" coef="5.74865e-17"/>
+      <joint joint="flex_engine" coef="3.07202"/>
+      <joint joint="flex_driver" coef="1.80415"/>
+      <joint joint="flex_passenger" coef="1.80415"/>
+      <joint joint="flex_vip" coef="1.05947"/>
+      <joint joint="flex_rear_left_seat" coef="1.05947"/>
+      <joint joint="flex_floor" coef="-4.28007e-14"/>
+      <joint joint="flex_steering" coef="4.76963e-14"/>
     </fixed>
     <fixed name="body_mode_15" stiffness="477689" damping="27.646" springlength="0">
-      <joint joint="flex_front_left_mount" coef="-2.62099e-16"/>
-      <joint joint="flex_rear_left_mount" coef="2.25071e-16"/>
-      <joint joint="flex_front_left_end" coef="2.66918e-16"/>
-      <joint joint="flex_rear_left_end" coef="-1.09273e-16"/>
-      <joint joint="flex_front_right_mount" coef="1.41404e-16"/>
-      <joint joint="flex_rear_right_mount" coef="9.45028e-17"/>
-      <joint joint="flex_front_right_end" coef="-1.94048e-16"/>
-      <joint joint="flex_rear_right_end" coef="5.62387e-18"/>
-      <joint joint="flex_engine" coef="-4.18759e-16"/>
-      <joint joint="flex_driver" coef="1.82679"/>
-      <joint joint="flex_passenger" coef="1.82679"/>
-      <joint joint="flex_vip" coef="-2.95908"/>
-      <joint joint="flex_rear_left_seat" coef="-2.95908"/>
-      <joint joint="flex_floor" coef="-9.31225e-14"/>
-      <joint joint="flex_steering" coef="1.04643e-13"/>
+      <joint joint="flex_front_left_mount" coef="4.83927e-17"/>
+      <joint joint="flex_rear_left_mount" coef="-4.7419e-18"/>
+      <joint joint="flex_front_left_end" coef="7.73792e-17"/>
+      <joint joint="flex_rear_left_end" coef="1.53022e-16"/>
+      <joint joint="flex_front_right_mount" coef="1.88303e-16"/>
+      <joint joint="flex_rear_right_mount" coef="-6.3247e-17"/>
+      <joint joint="flex_front_right_end" coef="1.44714e-16"/>
+      <joint joint="flex_rear_right_end" coef="1.71855e-16"/>
+      <joint joint="flex_engine" coef="1.75191e-16"/>
+      <joint joint="flex_driver" coef="1.82598"/>
+      <joint joint="flex_passenger" coef="1.82598"/>
+      <joint joint="flex_vip" coef="-2.95776"/>
+      <joint joint="flex_rear_left_seat" coef="-2.95776"/>
+      <joint joint="flex_floor" coef="4.80921e-14"/>
+      <joint joint="flex_steering" coef="-5.37115e-14"/>
     </fixed>
     <spatial name="tie_rod_fl" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.414385">
       <site site="tie_rod_inner_fl"/>
@@ -611,7 +701,7 @@
       <joint joint="patch_spin_fl" coef="1"/>
       <joint joint="belt_spin_fl" coef="-1"/>
     </fixed>
-    <spatial name="tie_rod_fr" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.414428">
+    <spatial name="tie_rod_fr" width="0.008" rgba="0.2 0.45 0.85 1" springlength="0.414418">
       <site site="tie_rod_inner_fr"/>
       <site site="tie_rod_outer_fr"/>
     </spatial>
@@ -643,7 +733,7 @@
       <site site="upper_trailing_inner_rl"/>
       <site site="upper_trailing_outer_rl"/>
     </spatial>
-    <spatial name="spring_rl" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516827">
+    <spatial name="spring_rl" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516846">
       <site site="spring_lower_rl"/>
       <site site="spring_upper_rl"/>
     </spatial>
@@ -675,7 +765,7 @@
       <site site="upper_trailing_inner_rr"/>
       <site site="upper_trailing_outer_rr"/>
     </spatial>
-    <spatial name="spring_rr" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516776">
+    <spatial name="spring_rr" width="0.02" stiffness="24000" damping="2400" rgba="0.9 0.6 0.1 1" springlength="0.516803">
       <site site="spring_lower_rr"/>
       <site site="spring_upper_rr"/>
     </spatial>
@@ -686,6 +776,191 @@
     <fixed name="relax_rr" stiffness="92285.2" springlength="0">
       <joint joint="patch_spin_rr" coef="1"/>
       <joint joint="belt_spin_rr" coef="-1"/>
+    </fixed>
+    <fixed name="mount_engine_right_x" stiffness="120000" damping="150" springlength="2.77351e-05">
+      <joint joint="powertrain_x" coef="1"/>
+      <joint joint="powertrain_ry" coef="0.14"/>
+      <joint joint="powertrain_rz" coef="-0.42"/>
+    </fixed>
+    <fixed name="mount_engine_right_y" stiffness="120000" damping="150" springlength="-1.10463e-05">
+      <joint joint="powertrain_y" coef="1"/>
+      <joint joint="powertrain_rx" coef="-0.14"/>
+      <joint joint="powertrain_rz" coef="-0.014"/>
+    </fixed>
+    <fixed name="mount_engine_right_z" stiffness="260000" damping="150" springlength="0.00293606">
+      <joint joint="powertrain_z" coef="1"/>
+      <joint joint="powertrain_rx" coef="0.42"/>
+      <joint joint="powertrain_ry" coef="0.014"/>
+      <joint joint="flex_front_right_mount" coef="-1"/>
+    </fixed>
+    <fixed name="mount_engine_right_z_chamber" stiffness="400000" springlength="0.000139812">
+      <joint joint="powertrain_z" coef="1"/>
+      <joint joint="powertrain_rx" coef="0.42"/>
+      <joint joint="powertrain_ry" coef="0.014"/>
+      <joint joint="flex_front_right_mount" coef="-1"/>
+      <joint joint="mount_engine_right_z_track" coef="-1"/>
+    </fixed>
+    <fixed name="mount_gearbox_left_x" stiffness="110000" springlength="2.53593e-05">
+      <joint joint="powertrain_x" coef="1"/>
+      <joint joint="powertrain_ry" coef="0.12"/>
+      <joint joint="powertrain_rz" coef="0.44"/>
+    </fixed>
+    <fixed name="mount_gearbox_left_x_maxwell_1" stiffness="37119.5" springlength="0">
+      <joint joint="powertrain_x" coef="1"/>
+      <joint joint="powertrain_ry" coef="0.12"/>
+      <joint joint="powertrain_rz" coef="0.44"/>
+      <joint joint="mount_gearbox_left_x_maxwell_1" coef="-1"/>
+    </fixed>
+    <fixed name="mount_gearbox_left_x_maxwell_2" stiffness="28588.3" springlength="0">
+      <joint joint="powertrain_x" coef="1"/>
+      <joint joint="powertrain_ry" coef="0.12"/>
+      <joint joint="powertrain_rz" coef="0.44"/>
+      <joint joint="mount_gearbox_left_x_maxwell_2" coef="-1"/>
+    </fixed>
+    <fixed name="mount_gearbox_left_y" stiffness="110000" springlength="-7.25198e-06">
+      <joint joint="powertrain_y" coef="1"/>
+      <joint joint="powertrain_rx" coef="-0.12"/>
+      <joint joint="powertrain_rz" coef="0.016"/>
+    </fixed>
+    <fixed name="mount_gearbox_left_y_maxwell_1" stiffness="37119.5" springlength="0">
+      <joint joint="powertrain_y" coef="1"/>
+      <joint joint="powertrain_rx" coef="-0.12"/>
+      <joint joint="powertrain_rz" coef="0.016"/>
+      <joint joint="mount_gearbox_left_y_maxwell_1" coef="-1"/>
+    </fixed>
+    <fixed name="mount_gearbox_left_y_maxwell_2" stiffness="28588.3" springlength="0">
+      <joint joint="powertrain_y" coef="1"/>
+      <joint joint="powertrain_rx" coef="-0.12"/>
+      <joint joint="powertrain_rz" coef="0.016"/>
+      <joint joint="mount_gearbox_left_y_maxwell_2" coef="-1"/>
+    </fixed>
+    <fixed name="mount_gearbox_left_z" stiffness="280000" springlength="0.00276933">
+      <joint joint="powertrain_z" coef="1"/>
+      <joint joint="powertrain_rx" coef="-0.44"/>
+      <joint joint="powertrain_ry" coef="-0.016"/>
+      <joint joint="flex_front_left_mount" coef="-1"/>
+    </fixed>
+    <fixed name="mount_gearbox_left_z_maxwell_1" stiffness="94486" springlength="0">
+      <joint joint="powertrain_z" coef="1"/>
+      <joint joint="powertrain_rx" coef="-0.44"/>
+      <joint joint="powertrain_ry" coef="-0.016"/>
+      <joint joint="flex_front_left_mount" coef="-1"/>
+      <joint joint="mount_gearbox_left_z_maxwell_1" coef="-1"/>
+    </fixed>
+    <fixed name="mount_gearbox_left_z_maxwell_2" stiffness="72770.3" springlength="0">
+      <joint joint="powertrain_z" coef="1"/>
+      <joint joint="powertrain_rx" coef="-0.44"/>
+      <joint joint="powertrain_ry" coef="-0.016"/>
+      <joint joint="flex_front_left_mount" coef="-1"/>
+      <joint joint="mount_gearbox_left_z_maxwell_2" coef="-1"/>
+    </fixed>
+    <fixed name="mount_front_roll_x" stiffness="80000" springlength="2.48475e-05">
+      <joint joint="powertrain_x" coef="1"/>
+      <joint joint="powertrain_ry" coef="-0.08"/>
+      <joint joint="powertrain_rz" coef="0.02"/>
+    </fixed>
+    <fixed name="mount_front_roll_x_maxwell_1" stiffness="26996" springlength="0">
+      <joint joint="powertrain_x" coef="1"/>
+      <joint joint="powertrain_ry" coef="-0.08"/>
+      <joint joint="powertrain_rz" coef="0.02"/>
+      <joint joint="mount_front_roll_x_maxwell_1" coef="-1"/>
+    </fixed>
+    <fixed name="mount_front_roll_x_maxwell_2" stiffness="20791.5" springlength="0">
+      <joint joint="powertrain_x" coef="1"/>
+      <joint joint="powertrain_ry" coef="-0.08"/>
+      <joint joint="powertrain_rz" coef="0.02"/>
+      <joint joint="mount_front_roll_x_maxwell_2" coef="-1"/>
+    </fixed>
+    <fixed name="mount_front_roll_y" stiffness="30000" springlength="3.23668e-05">
+      <joint joint="powertrain_y" coef="1"/>
+      <joint joint="powertrain_rx" coef="0.08"/>
+      <joint joint="powertrain_rz" coef="-0.334"/>
+    </fixed>
+    <fixed name="mount_front_roll_y_maxwell_1" stiffness="10123.5" springlength="0">
+      <joint joint="powertrain_y" coef="1"/>
+      <joint joint="powertrain_rx" coef="0.08"/>
+      <joint joint="powertrain_rz" coef="-0.334"/>
+      <joint joint="mount_front_roll_y_maxwell_1" coef="-1"/>
+    </fixed>
+    <fixed name="mount_front_roll_y_maxwell_2" stiffness="7796.82" springlength="0">
+      <joint joint="powertrain_y" coef="1"/>
+      <joint joint="powertrain_rx" coef="0.08"/>
+      <joint joint="powertrain_rz" coef="-0.334"/>
+      <joint joint="mount_front_roll_y_maxwell_2" coef="-1"/>
+    </fixed>
+    <fixed name="mount_front_roll_z" stiffness="30000" springlength="0.00285343">
+      <joint joint="powertrain_z" coef="1"/>
+      <joint joint="powertrain_rx" coef="-0.02"/>
+      <joint joint="powertrain_ry" coef="0.334"/>
+      <joint joint="flex_engine" coef="-1"/>
+    </fixed>
+    <fixed name="mount_front_roll_z_maxwell_1" stiffness="10123.5" springlength="0">
+      <joint joint="powertrain_z" coef="1"/>
+      <joint joint="powertrain_rx" coef="-0.02"/>
+      <joint joint="powertrain_ry" coef="0.334"/>
+      <joint joint="flex_engine" coef="-1"/>
+      <joint joint="mount_front_roll_z_maxwell_1" coef="-1"/>
+    </fixed>
+    <fixed name="mount_front_roll_z_maxwell_2" stiffness="7796.82" springlength="0">
+      <joint joint="powertrain_z" coef="1"/>
+      <joint joint="powertrain_rx" coef="-0.02"/>
+      <joint joint="powertrain_ry" coef="0.334"/>
+      <joint joint="flex_engine" coef="-1"/>
+      <joint joint="mount_front_roll_z_maxwell_2" coef="-1"/>
+    </fixed>
+    <fixed name="mount_rear_roll_x" stiffness="150000" springlength="2.45286e-05">
+      <joint joint="powertrain_x" coef="1"/>
+      <joint joint="powertrain_ry" coef="-0.12"/>
+      <joint joint="powertrain_rz" coef="0.02"/>
+    </fixed>
+    <fixed name="mount_rear_roll_x_maxwell_1" stiffness="50617.5" springlength="0">
+      <joint joint="powertrain_x" coef="1"/>
+      <joint joint="powertrain_ry" coef="-0.12"/>
+      <joint joint="powertrain_rz" coef="0.02"/>
+      <joint joint="mount_rear_roll_x_maxwell_1" coef="-1"/>
+    </fixed>
+    <fixed name="mount_rear_roll_x_maxwell_2" stiffness="38984.1" springlength="0">
+      <joint joint="powertrain_x" coef="1"/>
+      <joint joint="powertrain_ry" coef="-0.12"/>
+      <joint joint="powertrain_rz" coef="0.02"/>
+      <joint joint="mount_rear_roll_x_maxwell_2" coef="-1"/>
+    </fixed>
+    <fixed name="mount_rear_roll_y" stiffness="30000" springlength="3.84091e-05">
+      <joint joint="powertrain_y" coef="1"/>
+      <joint joint="powertrain_rx" coef="0.12"/>
+      <joint joint="powertrain_rz" coef="0.326"/>
+    </fixed>
+    <fixed name="mount_rear_roll_y_maxwell_1" stiffness="10123.5" springlength="0">
+      <joint joint="powertrain_y" coef="1"/>
+      <joint joint="powertrain_rx" coef="0.12"/>
+      <joint joint="powertrain_rz" coef="0.326"/>
+      <joint joint="mount_rear_roll_y_maxwell_1" coef="-1"/>
+    </fixed>
+    <fixed name="mount_rear_roll_y_maxwell_2" stiffness="7796.82" springlength="0">
+      <joint joint="powertrain_y" coef="1"/>
+      <joint joint="powertrain_rx" coef="0.12"/>
+      <joint joint="powertrain_rz" coef="0.326"/>
+      <joint joint="mount_rear_roll_y_maxwell_2" coef="-1"/>
+    </fixed>
+    <fixed name="mount_rear_roll_z" stiffness="30000" springlength="0.00284817">
+      <joint joint="powertrain_z" coef="1"/>
+      <joint joint="powertrain_rx" coef="-0.02"/>
+      <joint joint="powertrain_ry" coef="-0.326"/>
+      <joint joint="flex_engine" coef="-1"/>
+    </fixed>
+    <fixed name="mount_rear_roll_z_maxwell_1" stiffness="10123.5" springlength="0">
+      <joint joint="powertrain_z" coef="1"/>
+      <joint joint="powertrain_rx" coef="-0.02"/>
+      <joint joint="powertrain_ry" coef="-0.326"/>
+      <joint joint="flex_engine" coef="-1"/>
+      <joint joint="mount_rear_roll_z_maxwell_1" coef="-1"/>
+    </fixed>
+    <fixed name="mount_rear_roll_z_maxwell_2" stiffness="7796.82" springlength="0">
+      <joint joint="powertrain_z" coef="1"/>
+      <joint joint="powertrain_rx" coef="-0.02"/>
+      <joint joint="powertrain_ry" coef="-0.326"/>
+      <joint joint="flex_engine" coef="-1"/>
+      <joint joint="mount_rear_roll_z_maxwell_2" coef="-1"/>
     </fixed>
   </tendon>
 
@@ -763,6 +1038,6 @@
   </sensor>
 
   <keyframe>
-    <key name="settled" qpos="-8.68645e-11 -2.66425e-10 0.0505797 0.999991 -1.36113e-08 -0.00416173 -9.36786e-10 0.000389358 0.000127701 0.000731612 0.00307278 1 -0.000471101 0.000382936 0.000677359 -0.00368687 -1.37541e-12 1.53488e-05 0.00203105 -1.37541e-12 -1.37541e-12 -9.66856e-05 -0.00024937 -2.02478e-05 0.0010742 0.000830605 0.000430587 -0.000602326 -0.000145976 -0.000430587 1 -0.000425727 0.000501432 0.000353403 -3.29668e-12 1.1789e-05 0.00161042 -3.29668e-12 -3.29668e-12 0.000901715 0.00108069 0.000483761 0.000127687 -0.00073155 0.00307302 1 0.000463576 0.000376517 -0.000676803 -0.00377875 -3.08606e-12 1.5375e-05 0.00203105 -3.08606e-12 -3.08606e-12 -9.66736e-05 0.000249352 -2.03759e-05 -0.00133519 0.000830544 0.000378394 -0.000590699 0.000147217 -0.000378394 1 0.000426424 0.000491861 -0.000345623 -2.41597e-12 1.18198e-05 0.00161042 -2.41597e-12 -2.41597e-12 0.000909141 0.000970291 0.000392242 -0.000296156 2.4212e-07 3.44307e-07 -0.000287577 2.4212e-07 3.44307e-07 -0.000369732 2.4212e-07 3.44307e-07 2.02799e-05 -0.000161237 -0.000180827"/>
+    <key name="settled" qpos="-3.43457e-10 -2.7032e-09 0.0505797 0.999991 -2.44686e-08 -0.00416173 -4.83094e-09 0.00038876 0.000127701 0.000731611 0.00307278 1 -0.000471148 0.000382976 0.000677361 -0.00368628 4.15186e-12 1.53487e-05 0.00203104 4.15186e-12 4.15186e-12 -9.66855e-05 -0.00024937 -2.02469e-05 0.00107254 0.000830603 0.000451303 -0.000606939 -0.000145481 -0.000451303 1 -0.000425451 0.000505228 0.000356488 4.94011e-12 1.17768e-05 0.00161042 4.94011e-12 4.94011e-12 0.000991197 0.00116924 0.000461838 0.00012769 -0.000731565 0.00307297 1 0.000465325 0.000378007 -0.000676931 -0.00375741 0 1.53689e-05 0.00203105 0 0 -9.66764e-05 0.000249356 -2.03461e-05 -0.00127458 0.000830559 0.000406252 -0.000596906 0.000146556 -0.000406252 1 0.000426051 0.00049697 -0.000349776 3.12935e-12 1.18034e-05 0.00161042 3.12935e-12 3.12935e-12 0.000991804 0.00107169 0.000412092 -0.00032055 2.4212e-07 3.44308e-07 -0.000308699 2.4212e-07 3.44308e-07 -0.000382923 2.4212e-07 3.44308e-07 4.49363e-06 -0.00016701 -0.000189203 -6.36698e-06 6.85831e-06 0.000424963 8.28714e-05 2.97917e-06 -2.03557e-07 -1.93083e-06 -6.09931e-06 -6.09939e-06 -3.08979e-06 -3.08986e-06 -3.07466e-07 -3.07497e-07 -6.60975e-06 -6.60986e-06 1.3555e-05 1.35548e-05 1.22082e-05 1.22079e-05 -6.72875e-06 -6.72881e-06 1.67356e-05 1.67353e-05 1.02419e-05 1.02416e-05"/>
   </keyframe>
 </mujoco>

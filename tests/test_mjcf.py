@@ -15,6 +15,7 @@
 """
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import mujoco
@@ -341,13 +342,14 @@ def test_body_mass_cg_inertia_match_the_vehicle_file(body, builtin):
     assert model.body_rootid[1:].tolist() == [ch] * (model.nbody - 1)  # the whole model is the body
     rot, origin = data.xmat[ch].reshape(3, 3), data.xpos[ch]
     # the body-only model is the structure; the seats' occupants (ridesim.seats) are part of the file's
-    # body too, as point masses at their seats' floor points
+    # body too, as point masses at their seats' floor points, and so is the powertrain (its own inertia)
     m_s, p_s = seat.point_masses(builtin)
-    masses = np.concatenate([model.body_mass[1:], m_s])
-    where = np.vstack([data.xipos[1:], origin + p_s @ rot.T])
+    pt = builtin.powertrain
+    masses = np.concatenate([model.body_mass[1:], m_s, [pt.mass_kg]])
+    where = np.vstack([data.xipos[1:], origin + p_s @ rot.T, origin + rot @ np.array(pt.cg_mm) * 1e-3])
     mass = float(masses.sum())
     com = masses @ where / mass
-    inertia = np.zeros((3, 3))
+    inertia = rot @ pt.inertia @ rot.T
     for i in range(1, model.nbody):
         ri = data.ximat[i].reshape(3, 3)
         inertia += ri @ np.diag(model.body_inertia[i]) @ ri.T
@@ -393,7 +395,9 @@ def test_full_model_mass_and_sensor_sites(vm, builtin):
 def _fixed_body_model(veh):
     """The full car with the body held fixed: no chassis free joint, flex joints removed
     (with their modal tendons); springs preloaded, gravity on, the generated solver settings
-    (no tightening was needed: the errors are ~1e-5 deg)."""
+    (no tightening was needed: the errors are ~1e-5 deg). Without the powertrain: its mounts end on the
+    flex joints removed here."""
+    veh = replace(veh, powertrain=None)
     spec, b = builder.build(veh, statics.first_estimate(veh))
     spec.delete(spec.joint("chassis_free"))
     for t in [t for t in spec.tendons if t.name.startswith("body_mode_")]:

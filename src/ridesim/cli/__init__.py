@@ -10,12 +10,12 @@ import sys
 
 from ridesim import __version__
 from ridesim.cli import (body, correlate, design, design_matrix, generate, hardpoints, index, kinematics, linear, modal,
-                         render, report, rig, road, simulate, sweep, tyre, vehicle)
+                         mount, render, report, rig, road, simulate, sweep, tyre, vehicle)
 from ridesim.errors import UserError
 
 USER_ERRORS: tuple[type[BaseException], ...] = (UserError, OSError)
 COMMANDS = (kinematics, hardpoints, index, generate, modal, design_matrix, design, simulate, render, sweep, tyre,  # --help's order
-            linear, report, road, vehicle, body, correlate, rig)
+            linear, report, road, vehicle, body, correlate, rig, mount)
 
 
 def build_parser() -> argparse.ArgumentParser:

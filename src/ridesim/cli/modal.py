@@ -10,6 +10,8 @@ def cmd_modal(args) -> int:
     from ridesim.model import fe_modal
 
     v = _vehicle(args)
+    if args.powertrain:
+        return _powertrain(v, args.json)
     with OutputPlan() as plan:
         uff = plan.file(args.uff, "--uff", suffixes=(".unv", ".uff"))
         if fe_modal.is_fe(v):
@@ -43,6 +45,24 @@ def cmd_modal(args) -> int:
     return 0
 
 
+def _powertrain(v, as_json: bool) -> int:
+    """The powertrain's six modes on its mounts, body held (ridesim.powertrain.modes)."""
+    from ridesim import powertrain
+    from ridesim.errors import UserError
+    from ridesim.model import builder
+
+    if v.powertrain is None:
+        raise UserError(f"modal --powertrain: {v.origin} has no [powertrain]")
+    rows = powertrain.modes(builder.build(v, textures=False)[0].compile())
+    if as_json:
+        _emit_json({"powertrain_modes": rows})
+        return 0
+    print("Powertrain modes on its mounts, body held (static rates)")
+    for r in rows:
+        print(f"{r['hz']:8.2f} Hz  {r['name']}")
+    return 0
+
+
 def _fe_modal(modes) -> int:
     print("Free-free body modes: the FE file's against the generated model's (MAC at the attachment and "
           "sensor nodes)")
@@ -58,5 +78,7 @@ def add_parser(sub, add) -> None:
     mo = add("modal", cmd_modal, "free-free modes of the generated body against Table 14 (or the FE file's)")
     mo.add_argument("--json", action="store_true", help="the modes, the body points (mm) and each mode's shape at "
                     "them (mass-normalised)")
+    mo.add_argument("--powertrain", action="store_true", help="instead: the powertrain's six rigid-body modes on "
+                    "its mounts with the body held (--json: powertrain_modes [{hz, name}])")
     mo.add_argument("--uff", metavar="FILE.unv", help="write the modes as UFF: the body points as dataset 15 (mm, "
                     "nodes in the order of --json's points), each mode as dataset 55")
