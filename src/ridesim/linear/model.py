@@ -51,6 +51,7 @@ from ridesim.ride import metrics, run as ride
 from ridesim.roads import profiles as roads
 from ridesim.errors import UserError
 from ridesim.model import builder, ring
+from ridesim.powertrain import assembly as powertrain, layout as powertrain_layout
 from ridesim.seats import layout as seat
 from ridesim.vehicle.reader import Vehicle
 
@@ -446,6 +447,9 @@ def _dof_groups(model: mujoco.MjModel) -> dict[str, np.ndarray]:
             continue
         if seat.position_of(name):  # a seat and its occupant (ridesim.seats)
             groups[f"seat_{seat.position_of(name)}"].append(i)
+        elif name == "powertrain" or name.startswith("mount_"):  # its joints, its mounts' inner states
+            groups.setdefault(f"pt_{model.joint(model.dof_jntid[i]).name}" if name == "powertrain" else "pt_mounts",
+                              []).append(i)
         elif name.startswith("lump_"):
             groups["body_flex"].append(i)
         elif m:
@@ -506,8 +510,11 @@ def _name(model, data, share: dict, v: np.ndarray, n_flex: int) -> tuple[str, in
     corners = {c: share[c] for c in CORNER_NAMES}
     seats = {p: share[f"seat_{p}"] for p in seat.POSITIONS}
     groups = {"rigid": sum(rigid.values()), "body_flex": share["body_flex"], "corners": sum(corners.values()),
-              "seats": sum(seats.values())}
+              "seats": sum(seats.values()), "powertrain": sum(v for k, v in share.items() if k.startswith("pt_"))}
     where = max(groups, key=groups.get)
+    if where == "powertrain":  # by the direction of most of the powertrain's energy
+        dofs = {d: share.get(f"pt_{j}", 0.0) for d, j in zip(powertrain_layout.DOF_NAMES, powertrain.JOINTS)}
+        return f"powertrain {max(dofs, key=dofs.get)}", n_flex
     if where == "seats":  # named by the seats that hold a third of their energy or more
         return "seat " + "+".join(p for p in seat.POSITIONS if seats[p] >= groups["seats"] / 3), n_flex
     if where == "rigid":
