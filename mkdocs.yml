@@ -27,6 +27,7 @@ nav:
   - Output files: outputs.md
   - Four-post rig: four-post.md
   - Seats: seats.md
+  - Powertrain on its mounts: powertrain.md
   - Correlation with test data: correlation.md
   - Python API: api.md
   - API reference: reference.md
