@@ -34,7 +34,7 @@ class CliResult:
 # per-process caches (module, attribute): a fresh process starts with them empty
 PROCESS_CACHES = (("ridesim.ride.run", "_EQUILIBRIA"), ("ridesim.ride.run", "_BUSHING_FITS"),
                   ("ridesim.ride.run", "_NOTED_STEPS"), ("ridesim.notes", "_notes"),
-                  ("ridesim.model.builder", "_COUPLINGS"), ("ridesim.model.fe_modal", "_PLANS"),
+                  ("ridesim.bodies.lumped", "_COUPLINGS"), ("ridesim.bodies.fe_ritz", "_PLANS"),
                   ("ridesim.ride.road_input", "_PROFILES"), ("ridesim.studies.sweep", "_DIGESTS"),
                   ("ridesim.studies.sweep", "_PARSED"))
 # a fresh interpreter's warning filters (python -W default is not set), first match wins

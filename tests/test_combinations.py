@@ -22,7 +22,7 @@ import tomli_w
 import fe_frame
 from ridesim.errors import UserError
 from ridesim.linear import model as linear
-from ridesim.model import lumped_export
+from ridesim.model import builder, modal
 from ridesim.ride import run as ride
 from ridesim.vehicle import reader as vehicle
 
@@ -41,7 +41,7 @@ def _fe_twin(v: vehicle.Vehicle, folder: Path):
     # seatless car, its occupants' mass left out of the body as the export leaves it out
     doc.pop("seats", None)
     seatless = vehicle.parse(tomli_w.dumps(doc), "<seatless twin>", v.folder)
-    lumped_export.write(folder / "lumps.npz", lumped_export.arrays(seatless.with_tyre_model("envelope")))
+    modal.export_npz(seatless.with_tyre_model("envelope"), folder / "lumps.npz")
     doc["body"]["flex"] = fe_frame.lumped_fe_flex(doc, [lump.name for lump in _lumps(v)])
 
     def load(tyre: str) -> vehicle.Vehicle:
@@ -54,9 +54,7 @@ def _fe_twin(v: vehicle.Vehicle, folder: Path):
 
 
 def _lumps(v):
-    from ridesim.model import modal
-
-    return modal.body_model(v)[1].lumps
+    return builder.build_body_only(v)[1].body.lumps
 
 
 def _with_tir(path: Path, folder: Path) -> vehicle.Vehicle:

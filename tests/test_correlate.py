@@ -368,14 +368,15 @@ def test_fe_body_shapes_are_the_fe_files_own(tmp_path):
     node the point is mapped to, up to the sign of the mode."""
     import fe_frame
 
-    from ridesim.model import fe_modal
+    from ridesim.bodies import fe_ritz
+    from ridesim.model import builder
     from ridesim.vehicle import reader as vehicle
 
     frame = fe_frame.Frame()
     frame.write_npz(tmp_path / "body.npz", 22)
     (tmp_path / "car.toml").write_text(fe_frame.fe_vehicle_text(frame, "body.npz", max_hz=60.0))
     v = vehicle.load(tmp_path / "car.toml")
-    got, plan = modal.point_shapes(v), fe_modal.plan(v)
+    got, plan = modal.point_shapes(v), fe_ritz.plan(v, builder)
     assert got.hz == pytest.approx(plan.kept.freq_hz, rel=1e-3)
     for j, shape in enumerate(got.shapes):
         want = np.stack([plan.kept.phi[j][plan.point_node[n], :3] for n in got.points_mm])

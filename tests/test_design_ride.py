@@ -100,9 +100,9 @@ def test_ride_matrix_column_equals_two_explicit_runs(car, cli, tmp_path):
 def test_mount_lumps_do_not_move_with_the_body_side_dps(car):
     """A body-side DP moves only its site on the mount lump, not the body's mass: the ride
     columns of body-side DPs are the linkage effect alone."""
-    from ridesim.model import flexbody
+    from ridesim.bodies import lumped
 
-    mounts = lambda v: {l.name: l.pos_mm for l in flexbody.layout(v) if l.name.endswith("_mount")}  # noqa: E731
+    mounts = lambda v: {l.name: l.pos_mm for l in lumped.layout(v) if l.name.endswith("_mount")}  # noqa: E731
     moved = car
     for a in ("front", "rear"):
         ax = moved.axle(a)

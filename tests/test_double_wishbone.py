@@ -256,7 +256,7 @@ def _held_body(veh, preloads=None, gravity=True):
     spec.delete(spec.joint("chassis_free"))
     for t in [t for t in spec.tendons if t.name.startswith("body_mode_")]:
         spec.delete(t)
-    for lump in b.lumps:
+    for lump in b.body.lumps:
         spec.delete(spec.joint(f"flex_{lump.name}"))
     if not gravity:
         spec.option.gravity = [0.0, 0.0, 0.0]

@@ -30,10 +30,11 @@ sys.path.insert(0, str(Path(__file__).parent))
 import fe_frame  # noqa: E402
 
 from ridesim import cli  # noqa: E402
-from ridesim.model import flexbody, modal
+from ridesim.bodies import fe_ritz, lumped as lumped_body
+from ridesim.model import modal
 from ridesim.ride import run as ride
 from ridesim.vehicle import reader as vehicle
-from ridesim.model import builder, fe_modal  # noqa: E402
+from ridesim.model import builder  # noqa: E402
 
 N_FILE_MODES = 22  # 6 rigid + 16 elastic written to the files
 MAX_HZ = 80.0  # the vehicles keep the modes up to here (10 elastic modes)
@@ -74,7 +75,7 @@ def test_beam_element_matches_the_analytic_free_free_beam():
 @pytest.mark.parametrize("kind", ["npz", "op2"])
 def test_imported_modes_match_the_fe_model(frame, files, kind, capsys):
     v = vehicle.load(files / f"{kind}.toml")
-    modes = modal.fe_modes(v)
+    modes = modal.modes(v)
     want = np.flatnonzero((frame.freq_hz > 1.0) & (frame.freq_hz <= MAX_HZ))
     assert [m.mode for m in modes] == list(want + 1)
     for m, i in zip(modes, want):
@@ -93,21 +94,21 @@ def test_free_vibration_of_the_compiled_body(frame, files):
     the node motion oscillates at the FE frequency, keeps the FE shape (MAC against the
     frame's own shape along the node slides) and decays at its own modal damping ratio.
     The start is the mode's own state in the model's DOFs: node slides u = phi along each
-    slide, the modal DOFs p = T^-1 e_j (q = T p, fe_modal.elastic_split)."""
+    slide, the modal DOFs p = T^-1 e_j (q = T p, fe_ritz.elastic_split)."""
     v = vehicle.load(files / "npz.toml")
     model, b = _body_model(v)
     model.opt.gravity[:] = 0.0
-    plan = b.fe
-    slides = [n for k, rows in b.node_axes.items() for n in fe_modal.slide_names(plan, k, rows)]
+    plan = b.body.plan
+    slides = [n for k, rows in b.body.node_axes.items() for n in fe_ritz.slide_names(plan, k, rows)]
     qadr = np.array([model.jnt_qposadr[model.joint(n).id] for n in slides])
     padr = np.array([model.jnt_qposadr[model.joint(f"fe_coord_{i + 1}").id] for i in range(len(plan.kept.mode_id))])
     data = mujoco.MjData(model)
     for j, mid in enumerate(plan.kept.mode_id):
         # the frame's own shape (not the file's) along the model's node slides
-        shape = np.concatenate([rows @ frame.phi[mid - 1][k, :3] for k, rows in b.node_axes.items()])
+        shape = np.concatenate([rows @ frame.phi[mid - 1][k, :3] for k, rows in b.body.node_axes.items()])
         mujoco.mj_resetData(model, data)
         amp = 1e-3 / np.abs(shape).max()  # 1 mm at the largest node motion
-        data.qpos[padr] = np.linalg.solve(b.fe_coords, amp * np.eye(len(padr))[j])
+        data.qpos[padr] = np.linalg.solve(b.body.coords, amp * np.eye(len(padr))[j])
         data.qpos[qadr] = amp * shape
         n = int(round(0.6 / model.opt.timestep))
         u = np.zeros((n, len(qadr)))
@@ -185,7 +186,7 @@ def _lumped_as_fe(tmp_path: Path, source: Path | None = None, ring: bool = False
     lumped = tmp_path / "lumped.toml"
     lumped.write_text(tomli_w.dumps(doc))
     assert cli.main(["body", "export-npz", "--vehicle", str(lumped), str(tmp_path / "lumps.npz")]) == 0
-    doc["body"]["flex"] = fe_frame.lumped_fe_flex(doc, [l.name for l in flexbody.layout(vehicle.load(lumped))])
+    doc["body"]["flex"] = fe_frame.lumped_fe_flex(doc, [l.name for l in lumped_body.layout(vehicle.load(lumped))])
     path = tmp_path / "fe.toml"
     path.write_text(tomli_w.dumps(doc))
     return lumped, path
@@ -198,7 +199,7 @@ def test_lumped_body_round_trip_gives_the_lumped_cars_ride(builtin, tmp_path, ty
     car's mean RMSI within 1 % on either tyre (the rigid ring: 0.8 ms, implicitfast)."""
     lumped_path, path = _lumped_as_fe(tmp_path)
     v = vehicle.load(path).with_tyre_model(tyre)
-    modes = modal.fe_modes(v)
+    modes = modal.modes(v)
     assert len(modes) == 15
     for m in modes[:7]:  # Table 14's seven (the other eight share one frequency: no unique shape)
         assert abs(m.model_hz / m.fe_hz - 1) < 0.01 and m.mac >= 0.95
@@ -256,10 +257,10 @@ def test_node_slides_follow_what_hangs_on_each_node(files):
     bushed = vehicle.parse(tomli_w.dumps(doc), str(files / "bushed.toml"))
     for v in (plain, bushed):
         b = builder.build(v, textures=False)[1]
-        node = {key: b.fe.point_node[key] for key in ("fr.strut_top", "fr.tie_rod_inner", "rr.spring_upper")}
-        assert np.allclose(b.node_axes[node["fr.strut_top"]], np.eye(3))
-        assert b.node_axes[node["fr.tie_rod_inner"]].shape == (1, 3)
-        assert b.node_axes[node["rr.spring_upper"]].shape == (1, 3)  # the spring; its carrier rides free
+        node = {key: b.body.plan.point_node[key] for key in ("fr.strut_top", "fr.tie_rod_inner", "rr.spring_upper")}
+        assert np.allclose(b.body.node_axes[node["fr.strut_top"]], np.eye(3))
+        assert b.body.node_axes[node["fr.tie_rod_inner"]].shape == (1, 3)
+        assert b.body.node_axes[node["rr.spring_upper"]].shape == (1, 3)  # the spring; its carrier rides free
 
 
 @pytest.mark.parametrize("example, step_s", [("sla_sedan.toml", None), ("sedan_force_elements.toml", 0.0005)])

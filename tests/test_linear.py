@@ -80,7 +80,7 @@ def test_body_flexible_modes_sit_just_below_the_free_free_ones(rigid_builtin, mo
     springs to wheels that stay nearly still add little stiffness. The seated occupants
     (ridesim.seats, ~4 Hz) are driven far above their resonance, a small negative apparent mass
     that lifts a mode by up to a few tenths of a percent (mode 2: +0.28 %)."""
-    free = [m.model_hz for m in modal.body_modes(rigid_builtin)]
+    free = [m.model_hz for m in modal.modes(rigid_builtin)]
     car = [m for m in modes40 if m.name.startswith("body flexible mode")]
     assert len(car) == len(free) == 7
     for n, (m, f) in enumerate(zip(car, free), 1):

@@ -53,8 +53,7 @@ def vm(builtin):
 @pytest.fixture(scope="module")
 def body(builtin):
     """The generated body alone (core + lumps + modal couplings): spec, builder state."""
-    coupling = builder.modal_coupling(builtin)
-    return builder.build_body_only(builtin, coupling)
+    return builder.build_body_only(builtin)
 
 
 def _mac(a: np.ndarray, b: np.ndarray) -> float:
@@ -71,21 +70,21 @@ def _intended_shapes(model, body_builder, veh) -> np.ndarray:
     Raw shapes (the torsion/bending polynomials of the lump layout) -> Gram matrix in the
     lumps' effective mass (core condensed out, from MuJoCo's mass matrix) -> Cholesky:
     Phi = S R^-1 keeps the span of the first k shapes for every k (= Gram-Schmidt in the
-    builder's priority order, flexbody.ORTHONORMALISE_ORDER).
+    builder's priority order, coupling.ORTHONORMALISE_ORDER).
     """
-    from ridesim.model import flexbody
+    from ridesim.bodies import coupling
 
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
     m = np.zeros((model.nv, model.nv))
     mujoco.mj_fullM(model, data, m)
-    dofs = _lump_dofs(model, body_builder.lumps)
+    dofs = _lump_dofs(model, body_builder.body.lumps)
     rigid = np.setdiff1d(np.arange(model.nv), dofs)
     m_eff = m[np.ix_(dofs, dofs)] - m[np.ix_(dofs, rigid)] @ np.linalg.solve(m[np.ix_(rigid, rigid)],
                                                                              m[np.ix_(rigid, dofs)])
-    raw = flexbody.intended_shapes(body_builder.lumps, veh.axle("front").hardpoints["wheel_centre"][0],
+    raw = coupling.intended_shapes(body_builder.body.lumps, veh.axle("front").hardpoints["wheel_centre"][0],
                                    veh.axle("rear").hardpoints["wheel_centre"][0])
-    order = list(flexbody.ORTHONORMALISE_ORDER)  # Gram-Schmidt priority, then back to Table 14 order
+    order = list(coupling.ORTHONORMALISE_ORDER)  # Gram-Schmidt priority, then back to Table 14 order
     raw = raw[:, order]
     r = np.linalg.cholesky(raw.T @ m_eff @ raw).T
     phi = np.empty_like(raw)
@@ -239,7 +238,7 @@ def test_mjcf_comparison_sees_a_hardpoint_moved_0p1mm(builtin, vm, tmp_path):
 
 # --- 2. body modes against Table 14 -----------------------------------------------------
 def test_body_modes_match_table14_test_column(builtin):
-    modes = modal.body_modes(builtin)
+    modes = modal.modes(builtin)
     assert [m.mode for m in modes] == list(range(1, 8))
     for m, f_test, f_paper in zip(modes, TABLE14_TEST_HZ, TABLE14_PAPER_MODEL_HZ):
         assert (m.test_hz, m.paper_model_hz) == (f_test, f_paper)
@@ -270,12 +269,12 @@ def test_body_modes_independent_eigensolve(body, builtin):
     elastic = np.arange(6, 13)
     np.testing.assert_allclose(hz[elastic], TABLE14_TEST_HZ, rtol=0.01)
     phi = _intended_shapes(model, b, builtin)
-    dofs = _lump_dofs(model, b.lumps)
+    dofs = _lump_dofs(model, b.body.lumps)
     for n, i in enumerate(elastic):
         shape = vecs[dofs, i]
         macs = [_mac(shape, phi[:, j]) for j in range(7)]
         assert int(np.argmax(macs)) == n and macs[n] > 0.99, (n + 1, np.round(macs, 4))
-        anti = _antisymmetric_fraction(shape, b.lumps)
+        anti = _antisymmetric_fraction(shape, b.body.lumps)
         if n + 1 in BENDING_MODES:
             assert anti < 0.02, (n + 1, anti)  # bending: left and right move together
         else:
@@ -285,7 +284,7 @@ def test_body_modes_independent_eigensolve(body, builtin):
 def test_body_modes_follow_the_paper_model_column(exported_text):
     assert exported_text.count('target = "test"') == 1
     v = vehicle.parse(exported_text.replace('target = "test"', 'target = "paper_model"'), "<paper_model>")
-    modes = modal.body_modes(v)
+    modes = modal.modes(v)
     for m, f_paper in zip(modes, TABLE14_PAPER_MODEL_HZ):
         assert abs(m.model_hz / f_paper - 1.0) < 0.01, (m.mode, m.model_hz, f_paper)
         assert m.matched_mode == m.mode and m.mac > 0.99, (m.mode, m.matched_mode, m.mac)
@@ -318,7 +317,7 @@ def test_free_vibration_spectrum_peaks_at_table14(body):
     model = spec.compile()
     model.opt.gravity[:] = 0.0
     data = mujoco.MjData(model)
-    qadr = np.array([model.jnt_qposadr[model.joint(f"flex_{l.name}").id] for l in b.lumps])
+    qadr = np.array([model.jnt_qposadr[model.joint(f"flex_{l.name}").id] for l in b.body.lumps])
     data.qpos[qadr] = 1e-3 * np.random.default_rng(7).standard_normal(len(qadr))
     n = int(round(4.0 / model.opt.timestep))
     x = np.empty((n, len(qadr)))
@@ -363,7 +362,7 @@ def test_body_mass_cg_inertia_match_the_vehicle_file(body, builtin):
     off = inertia[~np.eye(3, dtype=bool)]
     assert np.abs(off).max() < 0.005 * min(want_i), inertia
     # the lumps really carry part of the body (flexibility felt at the sensors and mounts)
-    lump_mass = sum(model.body_mass[model.body(f"lump_{l.name}").id] for l in b.lumps)
+    lump_mass = sum(model.body_mass[model.body(f"lump_{l.name}").id] for l in b.body.lumps)
     assert 0.2 * want_m < lump_mass < 0.9 * want_m
 
 
@@ -398,7 +397,7 @@ def _fixed_body_model(veh):
     spec.delete(spec.joint("chassis_free"))
     for t in [t for t in spec.tendons if t.name.startswith("body_mode_")]:
         spec.delete(t)
-    for lump in b.lumps:
+    for lump in b.body.lumps:
         spec.delete(spec.joint(f"flex_{lump.name}"))
     return spec.compile()
 

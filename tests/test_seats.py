@@ -174,12 +174,14 @@ def test_linear_modes_name_the_seats(seated):
 def test_the_body_coupling_is_tuned_for_the_car_with_its_occupants(plain_text, seated):
     """The body-only model's core gives up the occupants' mass: a seatless twin's coupling (same body
     data) is not reused for it (a process that ran both once gave the seated car the wrong one)."""
+    from ridesim.bodies import lumped
     from ridesim.model import builder
 
     _, v = seated
     bare = vehicle.parse(plain_text)
-    assert builder.modal_coupling(bare) is not builder.modal_coupling(v)
-    assert not np.allclose(builder.modal_coupling(bare).coefficients, builder.modal_coupling(v).coefficients)
+    coupling = lambda car: lumped.SOURCE.coupling(car, builder)  # noqa: E731
+    assert coupling(bare) is not coupling(v)
+    assert not np.allclose(coupling(bare).coefficients, coupling(v).coefficients)
 
 
 def test_seats_on_an_fe_body_are_refused(plain_text, tmp_path):

@@ -203,6 +203,7 @@ def ride_tasks(v, duration_s: float):
 
 def run_breakdown(v, duration_s: float) -> dict:
     """Where one perturbed run's time goes (the steps of ride.prepare / simulate, in order)."""
+    from ridesim import bodies
     from ridesim.model import builder, statics
 
     clear_caches()
@@ -233,7 +234,7 @@ def run_breakdown(v, duration_s: float) -> dict:
     b_spec, _ = builder.build(vp, warm.preloads, road=ri.road, speed_mps=spec.speed_mps, textures=False)
     out["run_model_build_s"] = time.perf_counter() - t0
     t0 = time.perf_counter()
-    builder.modal_coupling(vp)
+    bodies.BODIES["lumps"].coupling(vp, builder)  # the built-in car's lumped body
     out["of_which_modal_coupling_per_build_s"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     model = b_spec.compile()

@@ -8,13 +8,12 @@ from ridesim.outputs import OutputPlan
 
 
 def cmd_body(args) -> int:
-    from ridesim.model import lumped_export
+    from ridesim.model import modal
 
     v = _vehicle(args)
     with OutputPlan() as plan:
         npz = plan.file(args.file, "FILE", suffixes=(".npz",))
-        arrays = lumped_export.arrays(v)
-        lumped_export.write(npz, arrays)
+        arrays = modal.export_npz(v, npz)
     print(f"wrote {args.file}: {len(arrays['node_id'])} nodes, {len(arrays['freq_hz'])} modes "
           f"({int((arrays['freq_hz'] < 1.0).sum())} rigid)", file=sys.stderr)
     return 0

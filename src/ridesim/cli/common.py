@@ -16,12 +16,12 @@ TYRE_CHOICES = ("rigid_ring", "envelope", "point")  # vehicle.TYRE_MODELS (not i
 
 
 def _vehicle(args):
+    from ridesim import bodies
+    from ridesim.model import builder
     from ridesim.vehicle import reader as vehicle
-    from ridesim.model import fe_modal
 
     v = vehicle.load(args.vehicle)
-    if fe_modal.is_fe(v):
-        fe_modal.plan(v)  # an FE body that cannot be read or mapped is refused before any work
+    bodies.of(v).prepare(v, builder)  # a body (an FE file) that cannot be read or mapped is refused before any work
     return v
 
 

@@ -6,21 +6,14 @@ from ridesim.outputs import OutputPlan
 
 
 def cmd_modal(args) -> int:
+    from ridesim import bodies
     from ridesim.model import modal
-    from ridesim.model import fe_modal
 
     v = _vehicle(args)
     with OutputPlan() as plan:
         uff = plan.file(args.uff, "--uff", suffixes=(".unv", ".uff"))
-        if fe_modal.is_fe(v):
-            modes = modal.fe_modes(v)
-            rows = [{"mode": m.mode, "name": f"FE mode {m.mode}", "fe_hz": m.fe_hz, "model_hz": m.model_hz,
-                     "mac": m.mac, "damping_ratio": m.damping_ratio} for m in modes]
-        else:
-            modes = modal.body_modes(v)
-            rows = [{"mode": m.mode, "name": m.shape, "test_hz": m.test_hz, "paper_model_hz": m.paper_model_hz,
-                     "model_hz": m.model_hz, "mac": m.mac, "antisymmetry": m.antisymmetry,
-                     "rear_energy_share": m.rear_share} for m in modes]
+        modes = modal.modes(v)
+        rows = [m.row() for m in modes]
         shapes = modal.point_shapes(v) if (args.json or uff) else None
         if uff:
             from ridesim.correlate import uff as uff_format
@@ -30,26 +23,7 @@ def cmd_modal(args) -> int:
         points, per_mode = shapes.as_json()
         _emit_json({"modes": [{**r, "shape": s} for r, s in zip(rows, per_mode)], "points": points})
         return 0
-    if fe_modal.is_fe(v):
-        return _fe_modal(modes)
-    print("Free-free body modes of the generated model (cf. paper Table 14)")
-    print(f"{'mode':>4}  {'shape':14} {'antisym':>7} {'rear':>5} {'MAC':>6} {'test Hz':>8} {'paper Hz':>9} "
-          f"{'ridesim Hz':>11} {'vs test':>8} {'vs paper':>9}")
-    for m in modes:
-        print(f"{m.mode:4d}  {m.shape:14} {m.antisymmetry:7.3f} {m.rear_share:5.2f} {m.mac:6.3f} "
-              f"{m.test_hz:8.2f} {m.paper_model_hz:9.2f} "
-              f"{m.model_hz:11.2f} {100 * (m.model_hz / m.test_hz - 1):+7.2f}% "
-              f"{100 * (m.model_hz / m.paper_model_hz - 1):+8.2f}%")
-    return 0
-
-
-def _fe_modal(modes) -> int:
-    print("Free-free body modes: the FE file's against the generated model's (MAC at the attachment and "
-          "sensor nodes)")
-    print(f"{'mode':>4} {'FE Hz':>9} {'model Hz':>9} {'diff':>8} {'MAC':>6} {'damping':>8}")
-    for m in modes:
-        print(f"{m.mode:4d} {m.fe_hz:9.3f} {m.model_hz:9.3f} {100 * (m.model_hz / m.fe_hz - 1):+7.3f}% "
-              f"{m.mac:6.4f} {m.damping_ratio:8.3f}")
+    print(bodies.of(v).modes_text(modes))
     return 0
 
 

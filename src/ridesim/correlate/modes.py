@@ -16,7 +16,7 @@ from scipy.optimize import linear_sum_assignment
 
 from ridesim import inputs
 from ridesim.errors import UserError
-from ridesim.model.flexbody import mac
+from ridesim.bodies.free_modes import mac
 
 DEFAULT_TOLERANCE_MM = 50.0  # as [body.flex] node_tolerance_mm
 

@@ -4,9 +4,10 @@ Layout of the generated model (names fixed by the output contract of docs/conven
 - ``chassis``: rigid core of the body on a free joint, pitched so the four design
   contact points touch the road plane z = 0. The body frame is the hardpoint frame
   (X rearward, Y right, Z up), so sites sit at the tables' coordinates / 1000.
-- ``lump_<name>``: lumped masses on vertical slides ``flex_<name>`` coupled by the
-  fixed tendons ``body_mode_<j>`` (see flexbody.py). Body-side hardpoints and the
-  sensor sites ``sensor_<position>`` are on lumps.
+- the body's elastic part, by its source (ridesim.bodies: the builder asks it, passing
+  itself): lumps ``lump_<name>`` on vertical slides coupled by fixed tendons, or FE node
+  bodies tied to modal DOFs. Body-side hardpoints and the sensor sites
+  ``sensor_<position>`` are on what its ``mount`` gives each corner and on its sensor points.
 - McPherson corner: ``strut_rod_<c>`` (ball joint at the top mount) -> ``carrier_<c>``
   (slide along the strut axis, carrying the coil spring and damper); ``lower_arm_<c>``
   (hinge on the bush axis) joined to the carrier by a ball (connect equality at
@@ -27,22 +28,21 @@ Layout of the generated model (names fixed by the output contract of docs/conven
 """
 from __future__ import annotations
 
-import json
+import sys
 from dataclasses import dataclass, field
 
 import mujoco
 import numpy as np
 
-from ridesim.errors import UserError
-from ridesim.model import elements, fe_modal, flexbody, meshes, ring
-from ridesim.seats import layout as seat
+from ridesim import bodies
+from ridesim.model import elements, meshes, ring
+from ridesim.model.loads import GRAVITY, static_load
 from ridesim.vehicle import bounds
-from ridesim.vehicle.reader import Axle, Vehicle, si, si_rate, to_mm
+from ridesim.vehicle.reader import Axle, Vehicle, si, si_rate
 
 CORNERS = (("fl", "front", -1.0), ("fr", "front", 1.0), ("rl", "rear", -1.0), ("rr", "rear", 1.0))
 TIMESTEP_S = 0.0005
 RING_TIMESTEP_S = 0.0008  # a car with a rigid-ring tyre (implicitfast): see timestep()
-GRAVITY = 9.81
 STRUT_ROD_FRACTION = 0.1  # of the front carrier mass, carried by the strut rod (needs real mass)
 EQ_SOLREF = (0.001, 1.0)  # 1 ms time constant: MuJoCo's floor of 2 steps at 0.5 ms
 EQ_SOLIMP = (0.9999, 0.9999, 0.001, 0.5, 2.0)
@@ -85,66 +85,23 @@ def chassis_pose(vehicle: Vehicle) -> tuple[np.ndarray, np.ndarray]:
     return np.array([0.0, 0.0, z]), quat
 
 
-def body_rigid(vehicle: Vehicle) -> tuple[float, np.ndarray, np.ndarray]:
-    """The body's mass (kg), CG (mm) and inertia about the CG (kg m^2, 3 x 3): the vehicle
-    file's [body] for the lumped body, the FE masses' for an FE body."""
-    if fe_modal.is_fe(vehicle):
-        p = fe_modal.plan(vehicle)
-        return p.mass_kg, to_mm(p.cg_m), p.inertia_kgm2
-    b = vehicle.body
-    return b["mass_kg"], np.asarray(b["cg_mm"], float), np.diag(b["inertia_kgm2"])
-
-
-def _core_inertial(vehicle: Vehicle, lumps: list[flexbody.Lump]):
-    """Mass, CG (m) and full inertia (about its CG) of the core so the body totals hold with the
-    lumps and the seats' occupants (ridesim.seats: the body-only model of the modal tuning is the
-    structure without them, as a body is tested; the full car carries them on their seats)."""
-    b = vehicle.body
-    m_s, p_s = seat.point_masses(vehicle)
-    m_l = np.concatenate([[l.mass_kg for l in lumps], m_s])
-    p_l = np.vstack([[si(l.pos_mm) for l in lumps], p_s])
-    return _core_less(vehicle, b["mass_kg"], si(b["cg_mm"]), np.diag(b["inertia_kgm2"]), m_l, p_l)
-
-
-def _core_less(vehicle: Vehicle, m_tot: float, cg: np.ndarray, i_tot: np.ndarray, m_l: np.ndarray,
-               p_l: np.ndarray):
-    """The core: the body (m_tot, cg, i_tot about cg) less the point masses m_l at p_l (m)."""
-    b = vehicle.body
-    m0 = m_tot - m_l.sum()
-    if m0 <= 0.1 * m_tot:
-        raise UserError(f"{vehicle.origin}: body.mass_kg: found {m_tot:g} kg, expected more than "
-                        f"{m_l.sum() / 0.9:.0f} kg (the body's lumped masses alone are {m_l.sum():.0f} kg)")
-    c0 = (m_tot * cg - m_l @ p_l) / m0
-    i0 = i_tot.copy()
-    for m, p in zip(np.append(m_l, m0), np.vstack([p_l, c0])):
-        d = p - cg
-        i0 -= m * (d @ d * np.eye(3) - np.outer(d, d))
-    i0 = 0.5 * (i0 + i0.T)
-    e = np.linalg.eigvalsh(i0)  # ascending; MuJoCo needs positive inertias with A + B >= C
-    if e[0] <= 1e-6 * e[2] or e[0] + e[1] < e[2]:
-        raise UserError(f"{vehicle.origin}: body.inertia_kgm2: found {list(b['inertia_kgm2'])}, expected more than "
-                        "the lumped masses (mounts, seats, sensors) give about the CG; check it and sensors.*_mm")
-    return m0, c0, i0
-
-
 class _Builder:
-    def __init__(self, vehicle: Vehicle, with_suspension: bool, coupling, preloads: Preloads | None,
-                 road=None, speed_mps: float = DESIGN_SPEED_MPS, textures: bool = True, video: bool = False):
+    """One MjSpec. ``tuning``: the body alone as its source's tuning measures it (bodies.base.Build)."""
+
+    def __init__(self, vehicle: Vehicle, with_suspension: bool, preloads: Preloads | None, road=None,
+                 speed_mps: float = DESIGN_SPEED_MPS, textures: bool = True, video: bool = False, tuning: bool = False):
         self.v = vehicle
         self.textures = textures
         self.video = video  # render.py's model: parts drawn only (coil springs)
         self.spec = mujoco.MjSpec()
         self.with_suspension = with_suspension
-        self.coupling = coupling
+        self.tuning = tuning
         self.preloads = preloads or Preloads()
         self.road = road
         self.speed_mps = speed_mps
-        self.lumps = flexbody.layout(vehicle)
-        self.lump_bodies: dict[str, mujoco.MjsBody] = {}
-        self.fe: fe_modal.Plan | None = None  # set by build() for an FE body
-        self.node_bodies: dict[int, mujoco.MjsBody] = {}
-        self.node_axes: dict[int, np.ndarray] = {}  # FE node -> its slide axes (rows), set by fe_modal.add_modes
-        self.fe_coords: np.ndarray | None = None  # FE body: q = fe_coords @ p (fe_modal.elastic_split)
+        self.models = sys.modules[__name__]  # what the body source may call back (bodies.base.Models)
+        self.body = bodies.of(vehicle).part(self)
+        self.mount_origins_mm: dict[str, np.ndarray] = {}  # mount name -> its origin (mm, body frame)
         self.assets: dict[str, bytes] = {}
 
     # --- top level ---------------------------------------------------------------------
@@ -169,29 +126,17 @@ class _Builder:
         s.stat.center = [3.0, 0.0, 0.5]
         pos, quat = chassis_pose(self.v)
         self._road()
-        if fe_modal.is_fe(self.v):
-            self.fe = fe_modal.plan(self.v)
-            fe_modal.add_coords(s, self.fe)
+        self.body.world()
         ch = s.worldbody.add_body(name="chassis", pos=pos, quat=quat)
         ch.add_freejoint(name="chassis_free")
-        if self.fe is not None:
-            m0, c0, i0 = _core_less(self.v, self.fe.mass_kg, self.fe.cg_m, self.fe.inertia_kgm2,
-                                    *fe_modal.point_masses(self.fe))
-        else:
-            m0, c0, i0 = _core_inertial(self.v, self.lumps)
+        m0, c0, i0 = self.body.core()
         ch.explicitinertial = True
         ch.mass, ch.ipos = m0, c0
         ch.fullinertia = [i0[0, 0], i0[1, 1], i0[2, 2], i0[0, 1], i0[0, 2], i0[1, 2]]
         ch.add_site(name="chassis_cg", pos=si(self.v.body["cg_mm"]), size=[0.02] * 3)
         self._body_shell(ch)
         self._cameras(ch)
-        if self.fe is None:
-            for lump in self.lumps:
-                self._lump(ch, lump)
-        else:
-            fe_modal.add_nodes(self, ch)
-        if self.coupling is not None:
-            self._modal_tendons()
+        self.body.add(ch)
         if self.with_suspension:
             for corner, axle_name, sign in CORNERS:
                 axle = self.v.axle(axle_name)
@@ -201,8 +146,7 @@ class _Builder:
                 if self.v.axle(axle_name).anti_roll_bar is not None:
                     self._anti_roll_bar(axle_name)
             self._speed_actuator()
-        if self.fe is not None:
-            fe_modal.add_modes(self, EQ_SOLREF, EQ_SOLIMP)
+        self.body.finish()
         self._sensors()
         s.assets = dict(self.assets)
         return s
@@ -257,29 +201,6 @@ class _Builder:
             x /= np.linalg.norm(x)
             ch.add_camera(name=name, pos=eye, xyaxes=np.concatenate([x, np.cross(x, fwd)]),
                           mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM)
-
-    def _lump(self, ch, lump: flexbody.Lump):
-        b = ch.add_body(name=f"lump_{lump.name}", pos=si(lump.pos_mm))
-        b.add_joint(name=f"flex_{lump.name}", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1])
-        b.explicitinertial = True
-        b.mass, b.ipos, b.inertia = lump.mass_kg, [0.0, 0.0, 0.0], [1e-3, 1e-3, 1e-3]
-        b.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[0.03, 0, 0], rgba=[0.9, 0.8, 0.2, 1],
-                   contype=0, conaffinity=0, group=2)
-        if lump.name in SENSOR_POSITIONS:
-            b.add_site(name=f"sensor_{lump.name}", size=[0.02] * 3, rgba=[0.1, 0.9, 0.1, 1])
-        if self.with_suspension:
-            seat.add(self.spec, self.v, lump.name, b)  # the seat and occupant standing on this lump, if any
-        self.lump_bodies[lump.name] = b
-
-    def _modal_tendons(self):
-        c = self.coupling
-        for j in range(len(c.stiffness)):
-            t = self.spec.add_tendon(name=f"body_mode_{j + 1}")
-            t.stiffness = [c.stiffness[j], 0.0, 0.0]
-            t.damping = [c.damping[j], 0.0, 0.0]
-            t.springlength = [0.0, 0.0]
-            for lump, coef in zip(self.lumps, c.coefficients[j]):
-                t.wrap_joint(f"flex_{lump.name}", coef)
 
     # --- corners -----------------------------------------------------------------------
     def _site(self, body, name: str, world_m: np.ndarray, body_origin_m: np.ndarray):
@@ -553,16 +474,14 @@ class _Builder:
                            rgba=[0.25, 0.26, 0.3, 1], contype=0, conaffinity=0, group=1)
 
     def _mount(self, axle_name: str, side: str, corner: str):
-        """What a corner's parts hang on: its mount lump, or an FE body's node stand-in."""
-        if self.fe is None:
-            return self.lump_bodies[f"{axle_name}_{side}_mount"]
-        return fe_modal.Mount(self, self.spec.body("chassis"), corner)
+        """What a corner's parts hang on, as the body gives it (a mount lump, an FE body's node stand-in)."""
+        mount, origin_mm = self.body.mount(axle_name, side, corner)
+        self.mount_origins_mm[mount.name] = origin_mm
+        return mount
 
-    def _lump_pos(self, body) -> np.ndarray:
-        if isinstance(body, fe_modal.Mount):
-            return np.zeros(3)  # an FE body's mount takes positions in the core frame
-        name = body.name.removeprefix("lump_")
-        return next(np.array(l.pos_mm) for l in self.lumps if l.name == name)
+    def _lump_pos(self, mount) -> np.ndarray:
+        """A mount's origin (mm, body frame): the positions of what hangs on it are taken from it."""
+        return self.mount_origins_mm[mount.name]
 
     def _speed_actuator(self):
         # refsite: the speed is held along the road's X (where the rigid rings' road frames move at
@@ -643,12 +562,19 @@ def spring_reference(axle: Axle, sign: float) -> tuple[float, float]:
     return float(np.linalg.norm(up - lo)), 1.0 / k
 
 
-def static_load(vehicle: Vehicle, axle_name: str, side: str = "left") -> float:
-    """Static tyre load (N) of the ``side`` ("left" | "right") wheel of an axle, from rigid
-    statics (as statics.corner_loads)."""
-    from ridesim.model import statics
-
-    return statics.corner_loads(vehicle)[axle_name[0] + side[0]]
+def body_points(vehicle: Vehicle) -> dict[str, tuple[str, np.ndarray]]:
+    """Body-side hardpoints of every corner and the sensors: key ("fl.strut_top", "sensors.driver")
+    -> (label for messages, position in m, body frame)."""
+    pts = {}
+    for c, axle_name, sign in CORNERS:
+        ax = vehicle.axle(axle_name)
+        for h in ax.template.hardpoints:
+            if h.attach == "body":
+                pts[f"{c}.{h.name}"] = (f"axles.{axle_name}.hardpoints.{h.name} ({c} corner)",
+                                        si(mirror(ax.hardpoints[h.name], sign)))
+    for s in SENSOR_POSITIONS:
+        pts[f"sensors.{s}"] = (f"sensors.{s}_mm", si(vehicle.sensors[s]))
+    return pts
 
 
 def _quat_between(u: np.ndarray, v: np.ndarray) -> np.ndarray:
@@ -660,9 +586,10 @@ def _quat_between(u: np.ndarray, v: np.ndarray) -> np.ndarray:
     return q / np.linalg.norm(q)
 
 
-def build_body_only(vehicle: Vehicle, coupling=None):
-    """Body alone (core + lumps): for the free-free modal design and check."""
-    b = _Builder(vehicle, with_suspension=False, coupling=coupling, preloads=None)
+def build_body_only(vehicle: Vehicle, tuning: bool = False):
+    """Body alone (core + its elastic part): for the free-free modal design and check.
+    ``tuning``: as the body source's tuning measures it (the lumped body without its couplings)."""
+    b = _Builder(vehicle, with_suspension=False, preloads=None, tuning=tuning)
     return b.build(), b
 
 
@@ -671,38 +598,6 @@ def build(vehicle: Vehicle, preloads: Preloads | None = None, road=None, speed_m
     """Full vehicle spec, builder state (lumps, assets). Preloads None: unloaded springs.
     ``textures``: the road's and the sky's (for rendering only; the physics is the same without).
     ``video``: render.py's model, with parts that are drawn only (model/visuals.py adds the rest)."""
-    coupling = None if fe_modal.is_fe(vehicle) else modal_coupling(vehicle)
-    b = _Builder(vehicle, with_suspension=True, coupling=coupling, preloads=preloads, road=road, speed_mps=speed_mps,
+    b = _Builder(vehicle, with_suspension=True, preloads=preloads, road=road, speed_mps=speed_mps,
                  textures=textures, video=video)
     return b.build(), b
-
-
-_COUPLINGS: dict[str, flexbody.ModalCoupling] = {}
-
-
-def modal_coupling(vehicle: Vehicle) -> flexbody.ModalCoupling:
-    """Tune the lump couplings on the body-only model's mass matrix (from MuJoCo).
-
-    Cached per process on what the body model depends on (body data, sensors, wheel
-    centres, the seats' masses its core gives up), so DP perturbations of a study share one coupling.
-    """
-    key = json.dumps([vehicle.body, vehicle.sensors,
-                      [vehicle.axle(a).hardpoints["wheel_centre"] for a in ("front", "rear")],
-                      {p: s.mass_kg for p, s in vehicle.seats.items()}], sort_keys=True)
-    if key not in _COUPLINGS:
-        _COUPLINGS[key] = _tune_coupling(vehicle)
-    return _COUPLINGS[key]
-
-
-def _tune_coupling(vehicle: Vehicle) -> flexbody.ModalCoupling:
-    spec, b = build_body_only(vehicle)
-    model = spec.compile()
-    data = mujoco.MjData(model)
-    mujoco.mj_forward(model, data)
-    m_full = np.zeros((model.nv, model.nv))
-    mujoco.mj_fullM(model, data, m_full)
-    col = 0 if vehicle.body["flex"]["target"] == "test" else 1
-    target = np.array([row[2 + col] for row in flexbody.TABLE14])
-    front, rear = vehicle.axle("front"), vehicle.axle("rear")
-    shapes = flexbody.intended_shapes(b.lumps, front.hardpoints["wheel_centre"][0], rear.hardpoints["wheel_centre"][0])
-    return flexbody.design(m_full, shapes, target, vehicle.body["flex"]["damping_ratio"])

@@ -7,7 +7,8 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from ridesim.model import builder, fe_modal, flexbody, statics
+from ridesim import bodies
+from ridesim.model import builder, loads, statics
 from ridesim.vehicle.reader import Vehicle, to_mm
 
 KEY_SETTLED = "settled"
@@ -61,16 +62,12 @@ def check(vehicle: Vehicle) -> None:
     in (or an FE body that reads, maps and matches [body]), a car that stands on four
     wheels, springs that carry it within the travel (bushings of any stiffness: a run fits them to
     its step, bushing_step)."""
-    if fe_modal.is_fe(vehicle):
-        p = fe_modal.plan(vehicle)  # reads, selects and maps the FE body
-        builder._core_less(vehicle, p.mass_kg, p.cg_m, p.inertia_kgm2, *fe_modal.point_masses(p))
-    else:
-        builder._core_inertial(vehicle, flexbody.layout(vehicle))
+    bodies.of(vehicle).check(vehicle, builder)
     statics.first_estimate(vehicle)
     for pos, ax in vehicle.axles.items():  # a .tir must give a tyre at the corner's static load
         if ax.tyre.tir is not None:
             for side in ("left", "right"):
-                ax.tyre.ring().check_load(builder.static_load(vehicle, pos, side), vehicle.origin, f"axles.{pos}")
+                ax.tyre.ring().check_load(loads.static_load(vehicle, pos, side), vehicle.origin, f"axles.{pos}")
 
 
 def build_vehicle_model(vehicle: Vehicle, equilibrium: statics.Equilibrium | None = None) -> VehicleModel:

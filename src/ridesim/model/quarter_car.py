@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import mujoco
 
+from ridesim import bodies
 from ridesim.model import builder, statics
 from ridesim.vehicle.reader import Vehicle, si
 
@@ -57,8 +58,7 @@ def build_quarter_car(vehicle: Vehicle, corner: str = "fr", sprung_kg: float | N
     if preload_n is None:
         mr = statics.design_motion_ratio(axle)
         preload_n = sprung_kg * builder.GRAVITY / mr
-    b = builder._Builder(vehicle, with_suspension=False, coupling=None,
-                         preloads=builder.Preloads({corner: float(preload_n)}))
+    b = builder._Builder(vehicle, with_suspension=False, preloads=builder.Preloads({corner: float(preload_n)}))
     ref = builder.build_body_only(vehicle)[0]  # the full car's solver settings
     s = b.spec
     s.modelname = f"{ref.modelname}_quarter_{corner}"
@@ -78,8 +78,9 @@ def build_quarter_car(vehicle: Vehicle, corner: str = "fr", sprung_kg: float | N
         raise ValueError(f"sprung_kg: found {sprung_kg!r}, expected more than {MOUNT_MASS_KG} kg")
     ch.mass, ch.ipos, ch.inertia = body_kg, [0.0, 0.0, 0.0], [1.0, 1.0, 1.0]
     side = "left" if sign < 0 else "right"
-    lump = next(l for l in b.lumps if l.name == f"{axle_name}_{side}_mount")
-    mount = ch.add_body(name=f"lump_{lump.name}", pos=si(lump.pos_mm))
+    pos_mm = bodies.of(vehicle).mount_mm(vehicle, axle_name, side)  # where the car's corner hangs from its body
+    mount = ch.add_body(name=f"lump_{axle_name}_{side}_mount", pos=si(pos_mm))
+    b.mount_origins_mm[mount.name] = pos_mm
     mount.explicitinertial = True
     mount.mass, mount.ipos, mount.inertia = MOUNT_MASS_KG, [0.0, 0.0, 0.0], [1e-4, 1e-4, 1e-4]
     b.corner(mount, corner, axle, sign)

@@ -17,9 +17,9 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from ridesim.errors import UserError
 from ridesim.kinematics.linkage import AssemblyError
 from ridesim.model import builder, bushing_step, elements
+from ridesim.model.loads import StaticsError, corner_loads, unsprung_kg
 from ridesim.design.performance import study_travel
 from ridesim.vehicle.reader import Vehicle, si, si_rate, to_mm
 
@@ -35,45 +35,9 @@ SETTLE_ROUNDS = 4
 SETTLE_DAMPING_FACTOR = 6.0  # extra damping while settling (restored afterwards)
 
 
-class StaticsError(UserError):
-    """The vehicle cannot stand at its design position."""
-
-
-def unsprung_kg(vehicle: Vehicle, axle_name: str) -> float:
-    m = vehicle.axle(axle_name).masses
-    return m["carrier_kg"] + m["wheel_kg"] + m.get("lower_arm_kg", 0.0) + m.get("upper_arm_kg", 0.0)
-
-
 def design_motion_ratio(axle) -> float:
     """Spring motion ratio -dL/ds of an axle at zero stroke (from the kinematics)."""
     return float(axle.corner().curves(np.zeros(1))["motion_ratio"][0])
-
-
-def corner_loads(vehicle: Vehicle) -> dict[str, float]:
-    """Static tyre loads (N) per corner from the CG of all masses: fore-aft by the lever rule,
-    left-right on each axle by the CG's lateral offset y over the axle's track t (the right
-    wheel carries (1 + 2 y / t) / 2 of its axle; each axle's load taken at the CG's y)."""
-    xf = vehicle.axle("front").hardpoints["wheel_centre"][0]
-    xr = vehicle.axle("rear").hardpoints["wheel_centre"][0]
-    mb, cg_mm, _ = builder.body_rigid(vehicle)
-    muf, mur = unsprung_kg(vehicle, "front"), unsprung_kg(vehicle, "rear")
-    m_tot = mb + 2 * muf + 2 * mur
-    x_cg = (mb * cg_mm[0] + 2 * muf * xf + 2 * mur * xr) / m_tot
-    if not xf < x_cg < xr:
-        raise StaticsError(f"{vehicle.origin}: body.cg_mm: the vehicle's CG (x = {x_cg:.0f} mm) must lie between the axles "
-                           f"({xf:.0f}..{xr:.0f} mm) for the car to stand on four wheels")
-    w = m_tot * builder.GRAVITY
-    front = 0.5 * w * (xr - x_cg) / (xr - xf)
-    rear = 0.5 * w - front
-    y_cg = mb * cg_mm[1] / m_tot  # the unsprung masses sit symmetrically
-    out = {}
-    for axle_name, load in (("front", front), ("rear", rear)):
-        shift = 2.0 * y_cg / (2.0 * vehicle.axle(axle_name).hardpoints["wheel_centre"][1])
-        if not abs(shift) < 0.9:
-            raise StaticsError(f"{vehicle.origin}: body.cg_mm: the vehicle's CG (y = {y_cg:.0f} mm) must lie well "
-                               f"inside the {axle_name} track for the car to stand on four wheels")
-        out[axle_name[0] + "l"], out[axle_name[0] + "r"] = load * (1.0 - shift), load * (1.0 + shift)
-    return out
 
 
 def first_estimate(vehicle: Vehicle) -> builder.Preloads:

@@ -296,27 +296,11 @@ def _sequential_section(page: Page, st, outdir: Path, axle: str, fig_no: int) ->
                    [[k] + [f"{c:+.3f}" for c in v] for k, v in moves.items()], "axiom 1: hardpoint moves")
 
 
-def _modes_section(page: Page, modes) -> None:
-    rows = [[m.mode, m.shape, f"{m.antisymmetry:.3f}", f"{m.rear_share:.2f}", f"{m.mac:.3f}", f"{m.test_hz:.2f}",
-             f"{m.paper_model_hz:.2f}", f"{m.model_hz:.2f}",
-             f"{100 * (m.model_hz / m.test_hz - 1):+.2f} %", f"{m.paper_model_hz - m.test_hz:+.2f}"] for m in modes]
-    page.table(["mode", "shape (ours, from the mode's own measures)", "antisymmetry", "rear energy share",
-                "MAC vs intended", "test Hz (paper)", "ADAMS Hz (paper)", "ridesim Hz",
-                "ridesim vs test", "ADAMS - test Hz (paper)"], rows,
-               "Table 14: free-free body modes of the generated model (MuJoCo mass matrix and stiffness) beside the "
-               "paper's test and MSC/ADAMS values", left=2)
-    page.p("Our body is a lumped-mass body whose modal coupling is tuned to the paper's test frequencies "
-           "(vehicle file 'body.flex'), not a NASTRAN model: agreement with the test column is by construction, "
-           "the check is that MuJoCo's own eigenvalues of the compiled model reproduce it.", "note")
-
-
-def _fe_modes_section(page: Page, modes) -> None:
-    rows = [[m.mode, f"{m.fe_hz:.3f}", f"{m.model_hz:.3f}", f"{100 * (m.model_hz / m.fe_hz - 1):+.3f} %",
-             f"{m.mac:.4f}", f"{m.damping_ratio:.3f}"] for m in modes]
-    page.table(["FE mode", "FE Hz", "ridesim Hz", "ridesim vs FE", "MAC at the attachment and sensor nodes",
-                "damping ratio"], rows,
-               "Table 14: the kept free-free modes of the FE body (vehicle file 'body.flex') against the generated "
-               "model's (MuJoCo mass matrix, stiffness and node constraints)", left=1)
+def _modes_section(page: Page, table) -> None:
+    """The body's modes (Table 14) as its source shows them (a bodies.ModesTable)."""
+    page.table(table.headers, table.rows, table.caption, left=table.left)
+    if table.note:
+        page.p(table.note, "note")
 
 
 def _ride_section(page: Page, st, outdir: Path, axle: str, table_no: int) -> None:
@@ -625,8 +609,8 @@ def write_report(outdir, vehicle=None, quick: bool = False, executor: str = "pro
     import tempfile
 
     from ridesim.model import modal
+    from ridesim import bodies
     from ridesim.studies import design_ride, sweep
-    from ridesim.model import fe_modal
     from ridesim.vehicle import reader as vehicle_mod
     from ridesim.design.axiomatic import dominant_dps
     from ridesim.ride.run import RunSpec
@@ -649,7 +633,7 @@ def write_report(outdir, vehicle=None, quick: bool = False, executor: str = "pro
         f"workers {workers or 'all cores'})")
     timings = {}
     t = time.perf_counter()
-    modes = modal.fe_modes(v) if fe_modal.is_fe(v) else modal.body_modes(v)
+    modes = modal.modes(v)
     timings["body modes"] = time.perf_counter() - t
     with tempfile.TemporaryDirectory(prefix="ridesim-report-") as tmp:
         st = design_ride.ride_study(v, spec, executor=executor, workers=workers,
@@ -707,7 +691,7 @@ def write_report(outdir, vehicle=None, quick: bool = False, executor: str = "pro
                [[f"FR{k + 1}", p, *[f"{c:.0f}" for c in v.sensors[p]]] for k, p in enumerate(v.sensors)],
                "Table 13: the ride FRs (minimise the mean RMSI at each position); coordinates are ours (the paper "
                "gives none)", left=2)
-    (_fe_modes_section if fe_modal.is_fe(v) else _modes_section)(page, modes)
+    _modes_section(page, bodies.of(v).modes_table(modes))
     page.h(2, "Tables 15 and 16: ride design matrices (Eq. 11)", "ride")
     run = st.settings["run"]
     page.p(f"Run: {run['road']} road (paper: bar 10 x 10 mm) at {run['speed_kph']:g} km/h, {run['duration_s']:g} s "

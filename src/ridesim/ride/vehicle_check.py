@@ -61,9 +61,7 @@ def check(v: Vehicle, ride_test: bool = True) -> CheckReport:
     except ValueError as e:
         raise UserError(f"{v.origin}: the generated MJCF does not load back ({' '.join(str(e).split())})") from None
     steps.append("equilibrium and MJCF")
-    from ridesim.model import fe_modal
-
-    modal.fe_modes(v) if fe_modal.is_fe(v) else modal.body_modes(v)  # as `ridesim modal` does
+    modal.modes(v)  # as `ridesim modal` does
     steps.append("body modes")
     rmsi = {}
     if ride_test:

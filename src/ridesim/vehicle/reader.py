@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from ridesim import inputs, schema
+from ridesim import bodies, inputs, schema
 from ridesim.vehicle import bounds, force_elements as fe
 from ridesim.vehicle import tir as tirfile
 from ridesim.errors import UserError
@@ -27,7 +27,6 @@ from ridesim.templates import TEMPLATES, Template
 
 BUILTIN_NAME = "paper-sedan"
 SENSOR_NAMES = ("driver", "floor", "steering", "vip", "passenger")
-MODE_TARGETS = ("test", "paper_model")
 MM = 1e-3  # the one mm -> m factor
 
 
@@ -239,7 +238,8 @@ class Vehicle:
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data in the vehicle-file layout (for TOML export)."""
-        out: dict[str, Any] = {"name": self.name, "body": _plain(self.body), "axles": {}}
+        out: dict[str, Any] = {"name": self.name, "body": _plain({**self.body, "flex": self.body["flex"].to_dict()}),
+                               "axles": {}}
         for pos, ax in self.axles.items():
             tg = {"travel_mm": list(ax.targets.travel_mm)}
             tg.update({f"{k}_{_FR_UNIT[k]}": list(v) for k, v in ax.targets.curves.items()})
@@ -378,8 +378,7 @@ def parse(text: str, origin: str = "<vehicle>", base_dir: Path | None = None) ->
     seats = seat.read(origin, doc.get("seats"))
     vehicle = Vehicle(name.strip(), body, axles, sensors, seats, source=text, origin=origin, folder=base_dir)
     _check_assembly(origin, vehicle)
-    if seats and body["flex"].get("source", "lumps") != "lumps":
-        raise VehicleError(f"{origin}: seats: a seat stands on a body lump; expected body.flex.source = \"lumps\"")
+    bodies.check(rd, vehicle)
     return vehicle
 
 
@@ -389,7 +388,7 @@ def _body(rd: _Reader, d: Any) -> dict[str, Any]:
         "mass_kg": rd.number(d, "mass_kg", "body"),
         "cg_mm": rd.vector(d, "cg_mm", "body"),
         "inertia_kgm2": rd.inertia(d, "inertia_kgm2", "body"),
-        "flex": _flex(rd, d["flex"]),
+        "flex": bodies.read(rd, d["flex"], SENSOR_NAMES),
     }
     if "visual" in d:
         out["visual"] = _visual(rd, d["visual"])
@@ -406,103 +405,10 @@ def _visual(rd: _Reader, d: Any) -> dict[str, Any]:
         raise rd.fail(f"{p}.mesh", v, "a mesh file name (STL, OBJ, glTF/GLB or PLY, relative to the vehicle file)")
     base = Path(rd.origin).parent if not rd.origin.startswith("<") else Path.cwd()
     return {"mesh": str((base / v).resolve()),
-            "units": rd.choice(d, "units", p, FE_LENGTH_UNITS) if "units" in d else "mm"}
+            "units": rd.choice(d, "units", p, MESH_UNITS) if "units" in d else "mm"}
 
 
-BODY_SOURCES = ("lumps", "fe")
-LUMPS_REQUIRED = ("front_left_mount", "front_right_mount", "rear_left_mount", "rear_right_mount") + SENSOR_NAMES
-FE_LENGTH_UNITS = ("mm", "m")
-FE_NODE_GROUPS = ("fl", "fr", "rl", "rr", "sensors")
-
-
-def _flex(rd: _Reader, d: Any) -> dict[str, Any]:
-    """[body.flex]: the lumped body tuned to Table 14 (``source = "lumps"``, the default) or
-    the user's FE modes (``source = "fe"``)."""
-    p = "body.flex"
-    if isinstance(d, dict) and d.get("source", "lumps") == "fe":
-        rd.table(d, p, ("source", "modes_file"), ("grid_file", "length_unit", "modes", "max_hz", "damping_ratio",
-                                                  "node_tolerance_mm", "nodes"))
-        out: dict[str, Any] = {"source": "fe", "modes_file": _fe_path(rd, d, "modes_file")}
-        if "grid_file" in d:
-            out["grid_file"] = _fe_path(rd, d, "grid_file")
-        out["length_unit"] = rd.choice(d, "length_unit", p, FE_LENGTH_UNITS) if "length_unit" in d else "mm"
-        if "modes" in d and "max_hz" in d:
-            raise VehicleError(f"{rd.origin}: {p}: both modes and max_hz given; expected at most one")
-        if "modes" in d:
-            modes = d["modes"]
-            if (not isinstance(modes, list) or not modes
-                    or any(isinstance(m, bool) or not isinstance(m, int) or m < 1 for m in modes)):
-                raise rd.fail(f"{p}.modes", modes, "a non-empty list of mode numbers (integers >= 1)")
-            out["modes"] = tuple(modes)
-        if "max_hz" in d:
-            out["max_hz"] = rd.number(d, "max_hz", p, lo=0.0, hi=1e4, strict_lo=True)
-        if "damping_ratio" in d:
-            z = d["damping_ratio"]
-            if isinstance(z, list):
-                out["damping_ratio"] = rd.vector(d, "damping_ratio", p, n=len(z), limit=0.5)
-                if any(v < 0 for v in out["damping_ratio"]):
-                    raise rd.fail(f"{p}.damping_ratio", z, "ratios in 0..0.5")
-            else:
-                out["damping_ratio"] = rd.number(d, "damping_ratio", p, lo=0.0, hi=0.5)
-        out["node_tolerance_mm"] = (rd.number(d, "node_tolerance_mm", p, lo=0.0, hi=1e4, strict_lo=True)
-                                    if "node_tolerance_mm" in d else 50.0)
-        nodes = rd.table(d.get("nodes", {}), f"{p}.nodes", (), FE_NODE_GROUPS)
-        out["nodes"] = {}
-        for group, table in nodes.items():
-            rd.table(table, f"{p}.nodes.{group}", (), tuple(table) if isinstance(table, dict) else ())
-            for key, nid in table.items():
-                if isinstance(nid, bool) or not isinstance(nid, int):
-                    raise rd.fail(f"{p}.nodes.{group}.{key}", nid, "an FE node id (integer)")
-            out["nodes"][group] = dict(table)
-        return out
-    rd.table(d, p, ("target", "damping_ratio"), ("source", "lumps"))
-    out = {
-        "target": rd.choice(d, "target", p, MODE_TARGETS),
-        "damping_ratio": rd.number(d, "damping_ratio", p, lo=0.0, hi=0.5),
-    }
-    if "source" in d:
-        out["source"] = rd.choice(d, "source", p, BODY_SOURCES)
-    if "lumps" in d:
-        out["lumps"] = _lumps(rd, d["lumps"], f"{p}.lumps")
-    return out
-
-
-def _fe_path(rd: _Reader, d: dict, key: str) -> str:
-    v = d[key]
-    if not isinstance(v, str) or not v.strip():
-        raise rd.fail(f"body.flex.{key}", v, "a file name (relative to the vehicle file)")
-    base = Path(rd.origin).parent if not rd.origin.startswith("<") else Path.cwd()
-    return str((base / v).resolve())
-
-
-def _lumps(rd: _Reader, d: Any, path: str) -> tuple[dict[str, Any], ...]:
-    """The lumped masses of the body: name, mass_kg and pos_mm (sensor lumps sit at their sensor)."""
-    if not isinstance(d, list) or not d:
-        raise rd.fail(path, d, "a list of lumps ([[body.flex.lumps]] tables)")
-    out, seen = [], set()
-    for i, lump in enumerate(d):
-        p = f"{path}[{i}]"
-        rd.table(lump, p, ("name", "mass_kg"), ("pos_mm",))
-        name = lump["name"]
-        if not isinstance(name, str) or not name.strip() or name in seen:
-            raise rd.fail(f"{p}.name", name, "a lump name (a string, unique)")
-        seen.add(name)
-        entry: dict[str, Any] = {"name": name, "mass_kg": rd.number(lump, "mass_kg", p, lo=0.0, hi=5000.0,
-                                                                   strict_lo=True)}
-        if name in SENSOR_NAMES:
-            if "pos_mm" in lump:
-                raise VehicleError(f"{rd.origin}: {p}.pos_mm: the {name} lump sits at sensors.{name}_mm; "
-                                   "expected no pos_mm here")
-        elif "pos_mm" not in lump:
-            raise VehicleError(f"{rd.origin}: {p}.pos_mm: missing; expected the lump's position [x, y, z] in mm")
-        else:
-            entry["pos_mm"] = rd.vector(lump, "pos_mm", p)
-        out.append(entry)
-    for name in LUMPS_REQUIRED:
-        if name not in seen:
-            raise VehicleError(f"{rd.origin}: {path}: no lump named {name!r}; expected the four suspension mounts "
-                               f"and one lump per sensor ({', '.join(LUMPS_REQUIRED)})")
-    return tuple(out)
+MESH_UNITS = ("mm", "m")
 
 
 _MASS_KEYS = {

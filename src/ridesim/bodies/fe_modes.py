@@ -5,7 +5,7 @@ mass-normalised in SI: phi^T M phi = I with M in kg and kg m^2). ``select`` keep
 modes the vehicle file asks for (rigid-body modes, below ``RIGID_MODE_HZ``, are always
 dropped), ``rigid_properties`` gives the body's mass, CG and inertia from the FE masses,
 and ``map_points`` finds the FE node that carries each body-side hardpoint and sensor.
-``lumped_body_arrays`` writes the built-in lumped body in the same NPZ layout.
+``write_npz`` writes arrays in the same layout (``ridesim body export-npz``).
 
 NPZ keys (the output contract of docs/conventions.md): ``node_id`` (N), ``xyz_mm`` (N x 3, vehicle frame),
 ``mass_kg`` (N), optional ``inertia_kgm2`` (N x 3, about the node, vehicle axes) and, our
@@ -19,11 +19,16 @@ import functools
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ridesim import inputs
 from ridesim.errors import UserError
+from ridesim.files import atomic_path
+
+if TYPE_CHECKING:
+    from ridesim.bodies.fe import FEFlex
 
 RIGID_MODE_HZ = 1.0  # modes below this are rigid-body modes of the free-free FE body
 MODAL_MASS_BAND = (0.5, 2.0)  # phi^T M_nodes phi outside this: not mass-normalised in SI
@@ -60,14 +65,14 @@ class FEModes:
 
 
 # --- reading ---------------------------------------------------------------------------
-def read(flex: dict) -> FEModes:
+def read(flex: FEFlex) -> FEModes:
     """The FE modes named by a vehicle's ``body.flex`` settings (cached per file and mtime)."""
-    path = inputs.check_input_file(flex["modes_file"], "FE body file (body.flex.modes_file)")
-    grid = flex.get("grid_file")
+    path = inputs.check_input_file(flex.modes_file, "FE body file (body.flex.modes_file)")
+    grid = flex.grid_file
     if grid:
         grid = str(inputs.check_input_file(grid, "FE grid file (body.flex.grid_file)"))
     stamp = (path.stat().st_mtime_ns, Path(grid).stat().st_mtime_ns if grid else 0)
-    return _read_cached(str(path), grid, flex.get("length_unit", "mm"), stamp)
+    return _read_cached(str(path), grid, flex.length_unit, stamp)
 
 
 @functools.lru_cache(maxsize=8)
@@ -263,12 +268,12 @@ class KeptModes:
     damping_ratio: np.ndarray  # (k,)
 
 
-def select(fe: FEModes, flex: dict, origin: str) -> KeptModes:
+def select(fe: FEModes, flex: FEFlex, origin: str) -> KeptModes:
     """The kept elastic modes: ``modes`` (mode ids), ``max_hz`` or all; rigid modes dropped."""
     elastic = fe.freq_hz >= RIGID_MODE_HZ
-    if flex.get("modes") is not None:
+    if flex.modes is not None:
         idx = []
-        for mid in flex["modes"]:
+        for mid in flex.modes:
             hit = np.flatnonzero(fe.mode_id == mid)
             if len(hit) == 0:
                 raise FEError(f"{origin}: body.flex.modes: mode {mid} is not in {fe.source} (its modes are "
@@ -281,12 +286,12 @@ def select(fe: FEModes, flex: dict, origin: str) -> KeptModes:
             idx.append(int(hit[0]))
         idx = np.array(idx)
     else:
-        top = flex.get("max_hz", np.inf)
+        top = np.inf if flex.max_hz is None else flex.max_hz
         idx = np.flatnonzero(elastic & (fe.freq_hz <= top))
         if len(idx) == 0:
             raise FEError(f"{origin}: body.flex.max_hz: found {top:g} Hz, but the first elastic mode of {fe.source} "
                           f"is at {fe.freq_hz[elastic].min():.2f} Hz; expected a cut-off above it")
-    zeta = flex.get("damping_ratio")
+    zeta = flex.damping_ratio
     if isinstance(zeta, (list, tuple)):
         if len(zeta) != len(idx):
             raise FEError(f"{origin}: body.flex.damping_ratio: found {len(zeta)} ratios, expected one per kept mode "
@@ -370,3 +375,10 @@ def map_points(fe: FEModes, points: dict[str, tuple[str, np.ndarray]], by_id: di
                           f"{tolerance_mm:g}; expected a node near it, or name one in [body.flex.nodes]")
         out[name] = k
     return out
+
+
+def write_npz(path, arrays: dict[str, np.ndarray]) -> None:
+    """Write FE body arrays (the layout of the module docstring) as an NPZ file, atomically."""
+    with atomic_path(path, suffix=".npz") as tmp:
+        with open(tmp, "wb") as fh:
+            np.savez(fh, **arrays)
