@@ -24,6 +24,7 @@ from ridesim.errors import UserError
 from ridesim.linear import model as linear
 from ridesim.model import lumped_export
 from ridesim.ride import run as ride
+from ridesim.tyres import TYRES
 from ridesim.vehicle import reader as vehicle
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -98,7 +99,7 @@ REFUSED: dict[tuple[str, str, str, str], str] = {}
 
 @pytest.mark.parametrize("method", ["nonlinear", "linear"])
 @pytest.mark.parametrize("body", ["lumps", "fe"])
-@pytest.mark.parametrize("tyre", vehicle.TYRE_MODELS)
+@pytest.mark.parametrize("tyre", TYRES.names())
 @pytest.mark.parametrize("car", list(CARS))
 def test_every_combination_runs_or_is_refused_in_one_line(cars, car, tyre, body, method):
     status, out = _attempt(lambda: cars[(car, body)](tyre))

@@ -31,6 +31,7 @@ import fe_frame  # noqa: E402
 
 from ridesim import cli  # noqa: E402
 from ridesim.model import flexbody, modal
+from ridesim.tyres import TYRES
 from ridesim.ride import run as ride
 from ridesim.vehicle import reader as vehicle
 from ridesim.model import builder, fe_modal  # noqa: E402
@@ -232,7 +233,7 @@ def test_the_fe_car_on_the_ring_has_no_growing_mode(files):
     v = vehicle.load(files / "npz.toml")
     prep = ride.prepare(v, ride.RunSpec())
     m = prep.model
-    assert m.opt.integrator == mujoco.mjtIntegrator.mjINT_IMPLICITFAST and m.opt.timestep == builder.RING_TIMESTEP_S
+    assert m.opt.integrator == mujoco.mjtIntegrator.mjINT_IMPLICITFAST and m.opt.timestep == TYRES["rigid_ring"].timestep_s
     d = mujoco.MjData(m)
     mujoco.mj_setState(m, d, prep.initial_state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
     mujoco.mj_setState(m, d, prep.control[0, 0], prep.control_spec)
@@ -274,7 +275,7 @@ def test_fe_copies_of_the_examples_run_on_the_ring(tmp_path, example, step_s):
     lumped, fe = _lumped_as_fe(tmp_path, EXAMPLES / example, ring=True)
     spec = ride.RunSpec(timestep_s=step_s)
     a, b = ride.simulate(vehicle.load(fe), spec), ride.simulate(vehicle.load(lumped), spec)
-    assert a.spec.timestep_s == (step_s or builder.RING_TIMESTEP_S)
+    assert a.spec.timestep_s == (step_s or TYRES["rigid_ring"].timestep_s)
     want = b.rmsi_means()
     for p, val in a.rmsi_means().items():
         assert abs(val / want[p] - 1) < 0.02, (p, val, want[p])

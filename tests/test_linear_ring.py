@@ -11,8 +11,9 @@ import pytest
 
 import iso_runs
 from ridesim.linear import model as linear, response as linear_response
-from ridesim.model import ring
+from ridesim import tyres
 from ridesim.ride import run as ride
+from ridesim.tyres import ring_mjcf as ring
 
 
 @pytest.fixture(scope="module")
@@ -30,7 +31,7 @@ def test_tilt_input_turns_the_normal_force_f_x_is_minus_f_n0_beta(bar01):
     assert [c for _, c in lm.tilt_corners()] == list(linear.CORNER_NAMES)
     data = mujoco.MjData(m)
     mujoco.mj_setState(m, data, bar01.initial_state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
-    ring.set_inputs(m, data, bar01.control[0, 0])
+    ride.set_inputs(m, data, bar01.control[0, 0])
     mujoco.mj_forward(m, data)
     for j, c in lm.tilt_corners():
         h = 1e-6
@@ -53,9 +54,9 @@ def test_one_step_differences_are_mjd_transition_fd_s(bar01):
     m = lm.model
     data = mujoco.MjData(m)
     mujoco.mj_setState(m, data, bar01.initial_state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
-    ring.set_inputs(m, data, bar01.control[0, 0])
+    ride.set_inputs(m, data, bar01.control[0, 0])
     data.ctrl[:] = lm.u0
-    data.mocap_quat[:] = ring.tilted(0.0)
+    data.mocap_quat[:] = tyres.tilted(0.0)
     mujoco.mj_forward(m, data)
     nx = lm.A.shape[0]
     for k, act in enumerate(lm.inputs):
@@ -154,7 +155,7 @@ def test_the_refusal_is_measured_the_ring_s_linear_matrix_misses_the_tolerance(b
     """Why design-matrix --method linear refuses the ring: its front matrix (DPs 9, 12, the paper's bar)
     against the nonlinear one misses the 3 % of each row's largest element that the envelope tyre's
     meets (tests/test_linear.py); when this fails, the linear model carries the ring and the refusal
-    (linear.RING_MATRIX_REFUSAL) should go."""
+    (the rigid ring's linear_matrix_refusal) should go."""
     from ridesim.studies import design_ride, ride_matrix
 
     dps = design_ride.select_dps(builtin.axle("front"), [9, 12])

@@ -13,8 +13,9 @@ from scipy.integrate import trapezoid
 
 from images import assert_drawn_png
 from ridesim.ride import run as ride, tyre_rig
-from ridesim.vehicle import tir, reader as vehicle
-from ridesim.model import ring, statics
+from ridesim.model import statics
+from ridesim.tyres import ring_mjcf as ring, tir
+from ridesim.vehicle import reader as vehicle
 
 DATA = Path(str(resources.files("ridesim").joinpath("data")))
 PUBLISHED = DATA / "mf_swift_205_60R15.tir"
@@ -32,7 +33,7 @@ def test_published_file_values_and_derived_elements():
     u = f.used()
     assert u["STRUCTURAL"]["FREQ_LONG"] == 76.63 and u["INERTIA"]["BELT_MASS"] == 7.698
     assert "[INERTIA] IYY" in f.unused and "[LONGITUDINAL_COEFFICIENTS] PCX1" in f.unused
-    from ridesim.vehicle.rigid_ring import RingTyre
+    from ridesim.tyres.ring_parameters import RingTyre
 
     r = RingTyre(u)
     # tyre_data.md arithmetic: c_b ~ 1.78e6 N/m, c_theta ~ 8.85e4 N m/rad, c_vr ~ 2.4e5 N/m

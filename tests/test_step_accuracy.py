@@ -12,6 +12,7 @@ import pytest
 
 from ridesim.model import builder
 from ridesim.ride import run as ride
+from ridesim.tyres import TYRES
 
 RMSI_TOLERANCE = 0.01
 # The ring's longitudinal slip element is a first-order lag solved by implicit Euler, whose peak is
@@ -28,8 +29,8 @@ def fine_run(builtin):
 
 def test_the_default_step_is_the_rigid_ring_cars_own(default_run, builtin):
     prep, _, res = default_run
-    assert res.spec.timestep_s == builder.timestep(builtin) == builder.RING_TIMESTEP_S
-    assert prep.model.opt.timestep == builder.RING_TIMESTEP_S
+    assert res.spec.timestep_s == builder.timestep(builtin) == TYRES["rigid_ring"].timestep_s
+    assert prep.model.opt.timestep == TYRES["rigid_ring"].timestep_s
 
 
 @pytest.mark.parametrize("axis", [2, 0], ids=["z", "x"])

@@ -14,7 +14,8 @@ import numpy as np
 import pytest
 
 from ridesim.ride import tyre_rig
-from ridesim.vehicle import tir, reader as vehicle, vertical
+from ridesim.tyres import tir, vertical
+from ridesim.vehicle import reader as vehicle
 
 DATA = Path(str(resources.files("ridesim").joinpath("data")))
 

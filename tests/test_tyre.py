@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from ridesim.errors import UserError
-from ridesim.ride.tyre import (
+from ridesim.tyres.cams import (
     TandemCamParams,
     effective_profile,
     elliptical_cam_height,

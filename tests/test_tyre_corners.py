@@ -9,7 +9,7 @@ import pytest
 from ridesim.model import builder, statics
 from ridesim.ride import tyre_rig
 from ridesim.vehicle import reader as vehicle
-from ridesim.vehicle.rigid_ring import RingTyre
+from ridesim.tyres.ring_parameters import RingTyre
 
 
 def test_an_asymmetric_car_gives_each_corner_its_own_tyre(builtin):

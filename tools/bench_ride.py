@@ -20,7 +20,6 @@ from pathlib import Path
 
 import mujoco
 
-from ridesim.model import ring
 from ridesim.ride import run as ride
 from ridesim.vehicle import reader as vehicle
 
@@ -36,7 +35,7 @@ def _bare(prep) -> float:
     ctrl = prep.control[0]
     t0 = time.perf_counter()
     for i in range(prep.nstep):
-        ring.set_inputs(m, d, ctrl[i])
+        ride.set_inputs(m, d, ctrl[i])
         mujoco.mj_step(m, d)
     return time.perf_counter() - t0
 

@@ -5,7 +5,7 @@ For every step h it prints the mean RMSI in z and x at the five positions, the p
 force of the front-left tyre (the most step-sensitive figure), the wall time and the real-time
 factor, and the worst relative change of each against the run at h/4 (where that run is in the
 ladder). The default step is the coarsest step whose z, x and peak F_x are all within 1 % of its
-4x finer step: ``builder.RING_TIMESTEP_S`` is chosen from this table, and
+4x finer step: the rigid ring's ``timestep_s`` (tyres/rigid_ring.py) is chosen from this table, and
 tests/test_step_accuracy.py keeps it within that 1 %.
 
 Usage: python tools/step_study.py [--json-out step_study.json] [--steps-ms 0.1,0.2,...]

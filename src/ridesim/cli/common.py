@@ -10,9 +10,11 @@ import numpy as np
 
 from ridesim.errors import UserError
 from ridesim.inputs import shorten
+from ridesim.tyres import TYRES
 from ridesim.vehicle import bounds
 
-TYRE_CHOICES = ("rigid_ring", "envelope", "point")  # vehicle.TYRE_MODELS (not imported: the CLI starts fast)
+TYRE_CHOICES = TYRES.names()
+TYRE_MODELS_HELP = ", ".join(f"{k.name} ({k.summary})" for k in TYRES.values())
 
 
 def _vehicle(args):
@@ -101,10 +103,9 @@ def _add_run_options(sp, duration: float = 3.0) -> None:
     sp.add_argument("--duration", type=_real(*RUN_LIMITS["duration_s"], " s"), default=duration, metavar="S")
     sp.add_argument("--tyre", choices=TYRE_CHOICES, default=None,
                     help="tyre model of both axles (default: the vehicle file's; the built-in car's is rigid_ring): "
-                    "rigid_ring (MF-Swift-class belt from the .tir file), envelope (tandem cams on a radial "
-                    "spring) or point (the raw road)")
+                    + TYRE_MODELS_HELP)
     sp.add_argument("--timestep", type=_real(*RUN_LIMITS["timestep_s"], " s"), default=None, metavar="S",
-                    help="time step (default: the model's, 0.5 ms; 0.8 ms with a rigid-ring tyre)")
+                    help="time step (default: the model's, its tyres': 0.5 ms; 0.8 ms with a rigid-ring tyre)")
     win = sp.add_mutually_exclusive_group()
     win.add_argument("--window", type=_pair("s"), default=None, metavar="START,END",
                      help="metrics window in s (default: after the 0.25 s settle to the end)")

@@ -154,6 +154,7 @@ def add_parser(sub, add) -> None:
     dmr.add_argument("--workers", type=_whole(1, MAX_WORKERS), default=None, metavar="N", help="default: CPU cores")
     dmr.add_argument("--store", default=None, metavar="DIR", help="result store (finished runs are reused)")
     dmr.add_argument("--tyre", choices=TYRE_CHOICES, default=None, help="tyre model of the runs (default: the "
-                     "vehicle file's; --method linear refuses rigid_ring, whose linear matrix is off: measured)")
+                     "vehicle file's; --method linear refuses a model whose linear matrix is off, measured: the "
+                     "rigid ring's)")
     dmr.add_argument("--direction", choices=("z", "x", "both"), default=None,
                      help="RMSI direction of the FRs: z (the paper's Eq. 11, default), x, or both (10 rows)")

@@ -30,7 +30,7 @@ def _tyre_rig(v, args, npz, png) -> dict:
     t = v.axle(args.axle).tyre
     out = {"axle": args.axle, "property_file": t.property_file,
            "static_load_n": rig.fz_static, "rolling_radius_m": rig.rolling_radius,
-           "estimated": t.ring_estimates(), "not_modelled": dict(t.not_modelled)}
+           "estimated": tyre_rig.estimated(t), "not_modelled": dict(t.not_modelled)}
     if args.modes or args.road is None:
         out["modes"] = tyre_rig.modes_table(rig)
         out["vertical_stiffness_n_per_m"] = {"model": tyre_rig.vertical_stiffness(rig), "tir": rig.ring.c_z,

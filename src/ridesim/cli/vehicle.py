@@ -28,16 +28,16 @@ def cmd_vehicle(args) -> int:
           f"rear {v.axle('rear').template.title}; checked {', '.join(rep.steps)} in {rep.wall_s:.1f} s")
     for pos, ax in v.axles.items():
         if ax.tyre.property_file:
-            from ridesim.vehicle import tir
+            from ridesim.tyres import tir
 
             f = tir.read(ax.tyre.property_file)
             unused = f.unused
             print(f"  {pos} tyre: {ax.tyre.model}, {ax.tyre.property_file} ({f.format})"
                   + (f" ({len(unused)} keys not used by ridesim: {', '.join(unused[:6])}"
                      f"{', ...' if len(unused) > 6 else ''})" if unused else ""))
-        est = ax.tyre.ring_estimates() if ax.tyre.model == "rigid_ring" else {}
+        est = ax.tyre.estimates()
         if est:
-            print(f"    estimated (not in the file; docs/tyre-files.md): "
+            print("    estimated (not in the file; docs/tyre-files.md): "
                   + ", ".join(f"{k} = {x:.4g}" for k, x in est.items()))
         if ax.tyre.not_modelled:
             print("    not modelled: " + ", ".join(f"{k} = {x:.4g}" for k, x in ax.tyre.not_modelled.items()))

@@ -46,11 +46,11 @@ from dataclasses import dataclass, field, replace
 import mujoco
 import numpy as np
 
-from ridesim import blas
+from ridesim import blas, tyres
 from ridesim.ride import metrics, run as ride
 from ridesim.roads import profiles as roads
 from ridesim.errors import UserError
-from ridesim.model import builder, ring
+from ridesim.model import builder
 from ridesim.seats import layout as seat
 from ridesim.vehicle.reader import Vehicle
 
@@ -63,11 +63,6 @@ LSIM_BLOCK = 16  # steps per block of the linear time response (see response)
 LIFT_DROP = 1.0  # a tyre-load drop of the whole static load: the tyre lifts, the linear model no longer holds
 ROAD_SCALE = 1e-4  # road scale of LinearModel.road_deviation's central difference
 BILINEAR_MAX = 0.1  # a rigid ring's tilt-force error (Validity) from which the linear answer does not hold
-RING_MATRIX_REFUSAL = (
-    "--method linear: the linear ride matrix of rigid-ring tyres is off against the nonlinear one by up to 20 % "
-    "(front, DP12) and 36 % (rear, DP18) of each row's largest element on the paper's 10 mm bar (measured, all "
-    "DPs; the envelope tyre's: 1.4 % and 8.1 %): the ring's DP derivatives are small (1-3e-5 m/s^2 per mm) and "
-    "the bilinear term the linear model leaves out is of their size; use --method nonlinear, or --tyre envelope")
 CORNER_NAMES = tuple(c for c, _, _ in builder.CORNERS)
 _CORNER_RE = re.compile(r"_(fl|fr|rl|rr)$")
 
@@ -139,7 +134,7 @@ class LinearModel:
         q0 = m.nu + 3 * m.nmocap
         ks = [int(m.body_mocapid[b]) for b in self.tilts]
         quat = np.stack([control[:, q0 + 4 * k:q0 + 4 * k + 4] for k in ks], axis=1)
-        return np.hstack([du, ring.anchor_tilt(quat)])
+        return np.hstack([du, tyres.frame_tilt(quat)])
 
     def sensor_rows(self, name: str) -> slice:
         s = self.model.sensor(name)
@@ -172,9 +167,9 @@ def linearise(prep: ride.PreparedRun, eps: float = FD_EPS) -> LinearModel:
     data = mujoco.MjData(model)
     mujoco.mj_setState(model, data, prep.initial_state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
     u0 = flat_controls(prep)
-    ring.set_inputs(model, data, prep.control[0, 0])
+    ride.set_inputs(model, data, prep.control[0, 0])
     data.ctrl[:] = u0
-    data.mocap_quat[:] = ring.tilted(0.0)
+    data.mocap_quat[:] = tyres.tilted(0.0)
     mujoco.mj_forward(model, data)
     nx = 2 * model.nv + model.na
     a = np.zeros((nx, nx))
@@ -209,7 +204,7 @@ def _step_change(model: mujoco.MjModel, data: mujoco.MjData, tilt: tuple[int, fl
     d = mujoco.MjData(model)
     mujoco.mj_copyData(d, model, data)
     if tilt is not None:
-        d.mocap_quat[int(model.body_mocapid[tilt[0]])] = ring.tilted(tilt[1])
+        d.mocap_quat[int(model.body_mocapid[tilt[0]])] = tyres.tilted(tilt[1])
     mujoco.mj_step(model, d)
     dq = np.zeros(model.nv)
     mujoco.mj_differentiatePos(model, dq, 1.0, data.qpos, d.qpos)
@@ -579,9 +574,11 @@ def ride_matrices(vehicle: Vehicle, axles=("front", "rear"), step_mm: float | No
     from ridesim.studies import sweep
 
     step_mm = rmx.DEFAULT_STEP_MM if step_mm is None else step_mm
-    design = ride.prepare(vehicle, ride.RunSpec(**{**rmx.run_dict(spec), "duration_s": 0.5, "settle_s": 0.0}))
-    if design.model.nmocap:  # road frames that tilt: a rigid ring's (measured, docs/linear.md)
-        raise LinearError(RING_MATRIX_REFUSAL)
+    design = ride.RunSpec(**{**rmx.run_dict(spec), "duration_s": 0.5, "settle_s": 0.0})
+    ride.prepare(vehicle, design)
+    for ax in design.vehicle(vehicle).axles.values():  # a tyre model whose linear matrix is off (measured)
+        if ax.tyre.kind.linear_matrix_refusal:
+            raise LinearError(ax.tyre.kind.linear_matrix_refusal)
     plans = {a: rmx.ride_design_tasks(vehicle, a, step_mm, spec, dps=(dps or {}).get(a)) for a in axles}
     tasks = list({t.key: t for p in plans.values() for t in p.tasks}.values())
     workers = max(1, min(workers or os.cpu_count() or 1, len(tasks)))

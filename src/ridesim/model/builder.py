@@ -21,9 +21,9 @@ Layout of the generated model (names fixed by the output contract of docs/conven
   pivot on each side's mount, the drop link a tendon equality to the arm or carrier, and
   the bar's torsion the fixed tendon ``arb_<axle>`` = lever angle right - left, with the
   bar's rate as its stiffness (no Python callback).
-- ``wheel_<c>``: spin hinge on the carrier. Tyre: actuator ``tyre_<c>`` at the contact
-  site ``contact_<c>``, a radial spring-damper to the road height under that wheel,
-  fed as control (see ride.py): no contact, no Python callback, push-only.
+- ``wheel_<c>``: spin hinge on the carrier. Tyre: the axle's tyre model builds it
+  (ridesim.tyres: actuator ``tyre_<c>``, fed the road as control by the run): no contact,
+  no Python callback, push-only.
 """
 from __future__ import annotations
 
@@ -34,21 +34,21 @@ import mujoco
 import numpy as np
 
 from ridesim.errors import UserError
-from ridesim.model import elements, fe_modal, flexbody, meshes, ring
+from ridesim import tyres
+from ridesim.model import elements, fe_modal, flexbody, meshes
 from ridesim.seats import layout as seat
 from ridesim.vehicle import bounds
 from ridesim.vehicle.reader import Axle, Vehicle, si, si_rate, to_mm
 
 CORNERS = (("fl", "front", -1.0), ("fr", "front", 1.0), ("rl", "rear", -1.0), ("rr", "rear", 1.0))
-TIMESTEP_S = 0.0005
-RING_TIMESTEP_S = 0.0008  # a car with a rigid-ring tyre (implicitfast): see timestep()
+TIMESTEP_S = 0.0005  # the body alone (a car: its tyres', timestep())
 GRAVITY = 9.81
 STRUT_ROD_FRACTION = 0.1  # of the front carrier mass, carried by the strut rod (needs real mass)
 EQ_SOLREF = (0.001, 1.0)  # 1 ms time constant: MuJoCo's floor of 2 steps at 0.5 ms
 EQ_SOLIMP = (0.9999, 0.9999, 0.001, 0.5, 2.0)
 SPEED_GAIN_N_PER_MPS = 20000.0
 SERVO_RANGE_MPS = bounds.RUN["speed_kph"][1] / 3.6 + 1.0  # the servo holds every speed a run accepts
-DESIGN_SPEED_MPS = 40.0 / 3.6  # the rigid ring's slip damper in a generated model (a run sets its own)
+DESIGN_SPEED_MPS = 40.0 / 3.6  # what a tyre takes for speed in a generated model (a run sets its own)
 SENSOR_POSITIONS = ("driver", "floor", "steering", "vip", "passenger")
 # visual only (render.py): camera eye/target offsets from the body CG in the body frame (m)
 SIDE_CAMERA = ((0.0, -4.7, 0.6), (0.0, 0.0, -0.15))
@@ -505,41 +505,31 @@ class _Builder:
                        quat=q_spin, rgba=[0.08, 0.08, 0.08, 1], contype=0, conaffinity=0, group=1)
         self._rim(wheel, c, axle, a, q_spin)
         wheel.add_site(name=f"wheel_centre_{c}", size=[0.01] * 3)
-        if axle.tyre.model == "rigid_ring":
-            self._rigid_ring(car, wheel, c, axle, sign, a)
-        else:
-            self._radial_tyre(car, c, axle, sign)
+        axle.tyre.kind.build(self, car, wheel, c, axle, sign, a)
 
-    def _radial_tyre(self, car, c: str, axle: Axle, sign: float):
-        """envelope / point: a radial spring-damper at the contact site, fed the road height."""
-        corner = axle.corner()
-        contact = mirror(axle.design_contact_mm, sign) - mirror(axle.hardpoints["wheel_centre"], sign)
-        car.add_site(name=f"contact_{c}", pos=si(contact), size=[0.01] * 3, rgba=[0.9, 0.2, 0.2, 1])
-        # tyre: radial spring-damper from the contact point to the road under it (world Z);
-        # ctrl = road height + (c/k) road velocity, so force = k (z_road - z + r_free - r_design)
-        # + c (dz_road - dz), z = the design contact point; it can push but not pull (lift-off).
-        k, damp = si_rate(axle.tyre.stiffness_n_per_mm), axle.tyre.damping_ns_per_m
-        free_minus_design = si(axle.tyre.free_radius_mm - corner.radius)
-        act = self.spec.add_actuator(name=f"tyre_{c}", trntype=mujoco.mjtTrn.mjTRN_SITE, target=f"contact_{c}",
-                                     refsite="road_origin", gear=[0, 0, 1, 0, 0, 0])
-        act.gaintype, act.biastype = mujoco.mjtGain.mjGAIN_FIXED, mujoco.mjtBias.mjBIAS_AFFINE
-        act.gainprm[0] = k
-        act.biasprm[:3] = [k * free_minus_design, -k, -damp]
-        act.forcelimited = True
-        act.forcerange = [0.0, 1e6]
+    # --- what a tyre model asks of the car (ridesim.tyres.base) -----------------------------
+    @staticmethod
+    def si(mm):
+        return si(mm)
 
-    def _rigid_ring(self, car, wheel, c: str, axle: Axle, sign: float, a: np.ndarray):
-        """rigid_ring: the rim keeps the wheel mass less the belt; ring, belt and patch (ring.py)."""
-        rt = axle.tyre.ring()
-        mass, inertia = rt.rim(axle.masses["wheel_kg"], axle.masses["wheel_inertia_kgm2"])
-        wheel.mass, wheel.inertia = mass, list(inertia)
+    @staticmethod
+    def si_rate(n_per_mm: float) -> float:
+        return si_rate(n_per_mm)
+
+    def contact_offset(self, axle: Axle, sign: float) -> np.ndarray:
+        """The design contact point in the carrier frame (m; origin the wheel centre)."""
+        return si(mirror(axle.design_contact_mm, sign) - mirror(axle.hardpoints["wheel_centre"], sign))
+
+    def contact_world(self, axle: Axle, sign: float) -> np.ndarray:
+        """The design contact point in world (m), the car at its design pose."""
         pos, quat = chassis_pose(self.v)
         rot = np.zeros(9)
         mujoco.mju_quat2Mat(rot, quat)
-        contact_world = rot.reshape(3, 3) @ si(mirror(axle.design_contact_mm, sign)) + pos
-        fz = static_load(self.v, axle.position, "left" if sign < 0 else "right")
-        rt.check_load(fz, self.v.origin, f"axles.{axle.position}")
-        ring.add(self.spec, car, f"wheel_spin_{c}", c, rt, fz, a, contact_world, self.speed_mps)
+        return rot.reshape(3, 3) @ si(mirror(axle.design_contact_mm, sign)) + pos
+
+    def static_load(self, axle: Axle, sign: float) -> float:
+        """The corner's static tyre load (N)."""
+        return static_load(self.v, axle.position, "left" if sign < 0 else "right")
 
     def _rim(self, wheel, c: str, axle: Axle, a: np.ndarray, q_spin: np.ndarray):
         """Visual only (no mass: explicit inertial, no contact): rim disc and a spoke cross, so spin shows."""
@@ -587,17 +577,13 @@ class _Builder:
                      objtype=mujoco.mjtObj.mjOBJ_XBODY, objname="chassis")
         if not self.with_suspension:
             return
-        for c, _, _ in CORNERS:
+        for c, axle_name, _ in CORNERS:
             s.add_sensor(name=f"vel_wheel_{c}", type=mujoco.mjtSensor.mjSENS_FRAMELINVEL,
                          objtype=mujoco.mjtObj.mjOBJ_SITE, objname=f"wheel_centre_{c}")
             s.add_sensor(name=f"wheel_pos_{c}", type=mujoco.mjtSensor.mjSENS_FRAMEPOS,
                          objtype=mujoco.mjtObj.mjOBJ_SITE, objname=f"wheel_centre_{c}",
                          reftype=mujoco.mjtObj.mjOBJ_XBODY, refname="chassis")
-            if any(a.name == f"slip_{c}" for a in s.actuators):
-                ring.add_sensors(s, c)
-            else:
-                s.add_sensor(name=f"tyre_load_{c}", type=mujoco.mjtSensor.mjSENS_ACTUATORFRC,
-                             objtype=mujoco.mjtObj.mjOBJ_ACTUATOR, objname=f"tyre_{c}")
+            self.v.axle(axle_name).tyre.kind.add_sensors(s, c)
             s.add_sensor(name=f"omega_{c}", type=mujoco.mjtSensor.mjSENS_JOINTVEL,
                          objtype=mujoco.mjtObj.mjOBJ_JOINT, objname=f"wheel_spin_{c}")
         for eq in self.spec.equalities:
@@ -610,26 +596,16 @@ class _Builder:
                                  objtype=mujoco.mjtObj.mjOBJ_SITE, objname=site)
 
 
-def _has_ring(vehicle: Vehicle) -> bool:
-    return any(ax.tyre.model == "rigid_ring" for ax in vehicle.axles.values())
-
-
 def integrator(vehicle: Vehicle):
-    """Euler (implicit in joint damping), or implicitfast where a rigid-ring tyre's slip damper
-    acts on its near-massless contact patch (see ring.py)."""
-    return mujoco.mjtIntegrator.mjINT_IMPLICITFAST if _has_ring(vehicle) else mujoco.mjtIntegrator.mjINT_EULER
+    """The integrator the car's tyre models need (tyres.stepping: Euler, implicit in joint damping,
+    unless a tyre needs more)."""
+    name, _ = tyres.stepping(ax.tyre.kind for ax in vehicle.axles.values())
+    return getattr(mujoco.mjtIntegrator, f"mjINT_{name.upper()}")
 
 
 def timestep(vehicle: Vehicle) -> float:
-    """The model's own time step (s): 0.5 ms; 0.8 ms with a rigid-ring tyre.
-
-    implicitfast costs ~12 us a step more than Euler here (48 against 31 us at nv 63 against
-    47), so at 0.5 ms a rigid-ring run is slower than 12x real time; its stiff part (the slip
-    damper) is implicit, so the step is set by accuracy: at 0.8 ms the paper test's RMSI is
-    1.2-1.4 % (z) and 0.1-0.4 % (x) below a 0.5 ms run, 25 steps fill half an RMSI interval
-    (README, "Rigid ring against envelope on the paper's test").
-    """
-    return RING_TIMESTEP_S if _has_ring(vehicle) else TIMESTEP_S
+    """The model's own time step (s): its tyre models' (tyres.stepping; 0.5 ms, 0.8 ms with a rigid ring)."""
+    return tyres.stepping(ax.tyre.kind for ax in vehicle.axles.values())[1]
 
 
 def spring_reference(axle: Axle, sign: float) -> tuple[float, float]:

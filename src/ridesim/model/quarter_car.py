@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import mujoco
 
+from ridesim import tyres
 from ridesim.model import builder, statics
 from ridesim.vehicle.reader import Vehicle, si
 
@@ -44,7 +45,7 @@ def build_quarter_car(vehicle: Vehicle, corner: str = "fr", sprung_kg: float | N
     spring of the envelope model, whatever the vehicle's (the 2-DOF model has no belt; the
     rigid ring is checked on its own rig, tyre_rig.py).
     """
-    vehicle = vehicle.with_tyre_model("envelope")
+    vehicle = vehicle.with_tyre_model(tyres.SPRING.name)
     corners = {c: (a, sign) for c, a, sign in builder.CORNERS}
     if corner not in corners:
         raise ValueError(f"corner: found {corner!r}, expected one of {', '.join(corners)}")

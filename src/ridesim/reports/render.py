@@ -487,9 +487,9 @@ class _Painter:
         for sc, drawer, data, ov in zip(self.scenes, self.drawers, self.data, self.overlays):
             mj.mj_setState(sc.model, data, sc.states[k], mj.mjtState.mjSTATE_FULLPHYSICS)
             if sc.controls is not None:
-                from ridesim.model import ring
+                from ridesim.ride.run import set_inputs
 
-                ring.set_inputs(sc.model, data, sc.controls[k])
+                set_inputs(sc.model, data, sc.controls[k])
             mj.mj_forward(sc.model, data)
             img = np.ascontiguousarray(drawer.render(data))
             ov.draw(img, float(self.times[k]))

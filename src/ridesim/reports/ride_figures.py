@@ -8,7 +8,8 @@ import io
 import numpy as np
 
 from ridesim import files
-from ridesim.ride import metrics, tyre
+from ridesim.ride import metrics
+from ridesim.tyres import cams
 from ridesim.roads import profiles as roads
 from ridesim.ride.run import POSITIONS, RunResult, RunSpec
 from ridesim.ride.road_input import effective_heights
@@ -86,5 +87,5 @@ def plot_envelope(path, vehicle: Vehicle, spec: RunSpec, span_m: float = 1.0) ->
         vehicle = vehicle.with_tyre_model(spec.tyre)
     eff = effective_heights(vehicle, road, d)[("front", "left")][0]
     raw = road.height(d, "left", si(vehicle.axle("front").design_contact_mm[1]))
-    tyre.plot_envelope(d, raw, eff, path,
+    cams.plot_envelope(d, raw, eff, path,
                        title="what the front tyre feels: raw road vs tandem-cam effective height")

@@ -2,12 +2,10 @@
 
 Each wheel travels the road at the run's constant speed (held by the chassis servo),
 so the road under corner c at time t is at distance d_c(t) = v t - (x_c - x_front),
-x along the car. The height there is the tyre's effective profile (tandem elliptical
-cam envelope of tyre.py: for ``envelope`` circular cams of the axle's tyre radius, for
-``rigid_ring`` the .tir file's elliptical cams at the static load) or, for the point
-follower, the raw profile; the slope is the cams' effective forward slope (the raw
-gradient for the point follower). These series are the tyre inputs (controls and, for
-the rigid ring, the anchors of its normal force): no Python in the step loop.
+x along the car. The height and slope there are what the axle's tyre model makes of the
+road (its ``enveloping``: tandem cams of tyres/cams.py, or the raw profile and its
+gradient), at the corner's static load where the model needs one. These series are the
+tyre inputs (controls and road frames, ride.run_inputs): no Python in the step loop.
 """
 from __future__ import annotations
 
@@ -18,7 +16,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ridesim.ride import tyre
 from ridesim.roads import profiles as roads
 from ridesim.roads.crg import CrgRoad
 from ridesim.vehicle.reader import Vehicle, si
@@ -45,17 +42,13 @@ def corner_offset_m(vehicle: Vehicle, corner: str) -> float:
     return float(si(vehicle.axle(axle).design_contact_mm[0] - xf))
 
 
-def cam_params(vehicle: Vehicle, axle: str, track: str = "left") -> tyre.TandemCamParams:
-    """The tandem cams of an axle's tyre model on one track: circles of the free radius
-    (``envelope``) or the .tir file's ellipses at that corner's static load (``rigid_ring``)."""
-    t = vehicle.axle(axle).tyre
-    radius = float(si(t.free_radius_mm))
-    if t.model != "rigid_ring":
-        return tyre.TandemCamParams(radius=radius)
+def enveloping(vehicle: Vehicle, axle: str, track: str = "left"):
+    """What an axle's tyre model makes of the road on one track (its ``enveloping``, at that
+    corner's static load where it needs one): f(x, h) -> (height, slope)."""
     from ridesim.model.builder import static_load
 
-    a, b, c_exp, l_s = t.ring().cams(static_load(vehicle, axle, track))
-    return tyre.TandemCamParams(radius=radius, a=a, b=b, c_exp=c_exp, l_s=l_s)
+    tyre = vehicle.axle(axle).tyre
+    return tyre.kind.enveloping(tyre, lambda: static_load(vehicle, axle, track))
 
 
 def effective_heights(vehicle: Vehicle, road: roads.Road, d: np.ndarray, road_key: str | None = None
@@ -63,20 +56,19 @@ def effective_heights(vehicle: Vehicle, road: roads.Road, d: np.ndarray, road_ke
     """Effective height (m) and forward slope (-) each (axle, track) feels on the distance grid d (m).
 
     ``road_key``: a text that identifies ``road`` (its spec); given, each profile is
-    computed once per (road, cams, grid, model) in this process and reused (the
+    computed once per (road, enveloping, grid) in this process and reused (the
     profile is a pure function of these, so the numbers are the same; arrays read-only).
     """
     out = {}
     for axle in ("front", "rear"):
-        model = vehicle.axle(axle).tyre.model
         half_track = float(si(vehicle.axle(axle).design_contact_mm[1]))  # where a CRG road is read
         for track in roads.TRACKS:
-            cams = cam_params(vehicle, axle, track)
-            key = None if road_key is None else (road_key, cams, d[0], d[-1], d.size, track, model)
+            env = enveloping(vehicle, axle, track)
+            key = None if road_key is None else (road_key, env, d[0], d[-1], d.size, track)
             hs = _PROFILES.get(key) if key is not None else None
             if hs is None:
                 h = np.asarray(road.height(d, track, half_track), dtype=float)
-                hs = tyre.point_follower(d, h) if model == "point" else tyre.effective_profile(d, h, cams)
+                hs = env(d, h)
                 if key is not None:
                     hs = _PROFILES.put(key, hs)
             out[(axle, track)] = hs

@@ -17,14 +17,14 @@ import mujoco
 import numpy as np
 from mujoco import rollout
 
-from ridesim import inputs, interrupts, mjlog, notes
+from ridesim import inputs, interrupts, mjlog, notes, tyres
 from ridesim.ride import metrics
 from ridesim.vehicle import bounds
 from ridesim.errors import UserError
 from ridesim.files import atomic_path
-from ridesim.model import builder, bushing_step, ring, statics
+from ridesim.model import builder, bushing_step, statics
 from ridesim.ride.road_input import RoadInput, road_input
-from ridesim.vehicle.reader import TYRE_MODELS, Vehicle, si, to_mm
+from ridesim.vehicle.reader import Vehicle, si, to_mm
 
 POSITIONS = builder.SENSOR_POSITIONS
 MAX_LINK_VIOLATION_M = 0.005  # beyond this a run is a runaway, not a result
@@ -78,8 +78,8 @@ class RunSpec:
             raise RunError(f"window_s: found {self.window_s[0]:g}..{self.window_s[1]:g} s, expected a window of at "
                            f"least {MIN_WINDOW_S:g} s within settle_s {self.settle_s:g} .. duration_s "
                            f"{self.duration_s:g} s")
-        if self.tyre is not None and self.tyre not in TYRE_MODELS:
-            raise RunError(f"tyre model: found {self.tyre!r}, expected one of {', '.join(TYRE_MODELS)}")
+        if self.tyre is not None and self.tyre not in tyres.TYRES:
+            raise RunError(f"tyre model: found {self.tyre!r}, expected one of {', '.join(tyres.TYRES.names())}")
         for name, (lo, hi) in self.bounds.items():
             v = getattr(self, name)
             if v is None and name == "timestep_s":
@@ -91,7 +91,7 @@ class RunSpec:
         if self.settle_s >= self.duration_s:
             raise RunError(f"settle_s ({self.settle_s:g} s) must be shorter than duration_s ({self.duration_s:g} s)")
         # the step is the model's own when None: check each a model can have (builder.timestep)
-        steps = (builder.TIMESTEP_S, builder.RING_TIMESTEP_S) if self.timestep_s is None else (self.timestep_s,)
+        steps = sorted({k.timestep_s for k in tyres.TYRES.values()}) if self.timestep_s is None else (self.timestep_s,)
         for dt in steps:
             nstep = int(round(self.duration_s / dt))
             if nstep > MAX_RUN_STEPS:
@@ -292,44 +292,48 @@ class PreparedRun:
 
 
 def rolling_radius_m(vehicle: Vehicle, axle_name: str, side: str = "left") -> float:
-    """Radius (m) a free wheel rolls at: r_e of a rigid ring (at that corner's static load), else
-    the design wheel-centre height."""
+    """Radius (m) a free wheel rolls at: its tyre model's (the design wheel-centre height, or a rigid
+    ring's r_e at that corner's static load)."""
     axle = vehicle.axle(axle_name)
-    if axle.tyre.model == "rigid_ring":
-        return axle.tyre.ring().rolling_radius(builder.static_load(vehicle, axle_name, side))
-    return float(si(axle.design_radius_mm))
+    return axle.tyre.kind.rolling_radius(axle.tyre, float(si(axle.design_radius_mm)),
+                                         lambda: builder.static_load(vehicle, axle_name, side))
 
 
 SPIN_JOINTS = ("wheel_spin", "belt_spin", "patch_spin")
+MOCAP_SPEC = int(mujoco.mjtState.mjSTATE_MOCAP_POS) | int(mujoco.mjtState.mjSTATE_MOCAP_QUAT)
 
 
 def run_controls(model: mujoco.MjModel, ri, speed_mps: float) -> np.ndarray:
     """Controls of a run (len(ri.t) x nu): the speed servo's set point (m/s) and each tyre's
-    road input from a RoadInput ``ri``: height + (k/c) rate (m) for the radial tyre, the
-    height along the effective plane's normal with its rate term for the rigid ring (ring.py)."""
+    road input from a RoadInput ``ri``, as its tyre model takes it (tyres.built: height + (k/c) rate
+    for the radial tyre, the height along the effective plane's normal with its rate term for the
+    rigid ring)."""
     control = np.zeros((len(ri.t), model.nu))
     control[:, model.actuator("speed").id] = speed_mps
     for c, _, _ in builder.CORNERS:
-        i = model.actuator(f"tyre_{c}").id
-        k_over_c = model.actuator_biasprm[i, 2] / -model.actuator_gainprm[i, 0]
-        if ring.is_ring(model, c):  # rigid ring (its tilt: the anchors)
-            control[:, i] = ring.normal_control(ri.height[c], ri.rate[c], ri.slope[c], speed_mps,
-                                                ring.free_radius(model, c), k_over_c)
-        else:
-            control[:, i] = ri.height[c] + k_over_c * ri.rate[c]
+        control[:, model.actuator(f"tyre_{c}").id] = tyres.built(model, c).control(
+            model, c, ri.height[c], ri.rate[c], ri.slope[c], speed_mps)
     return control
 
 
 def run_inputs(model: mujoco.MjModel, ri, speed_mps: float, mocap_pos0: np.ndarray) -> np.ndarray:
     """Every input of a run (len(ri.t) x (nu + 7 nmocap)), as rollout reads it: run_controls, then
-    the rigid rings' road anchors (ring.set_anchors) from their rest positions ``mocap_pos0``
+    the tyres' road frames (a rigid ring's road anchors) from their rest positions ``mocap_pos0``
     (nmocap x 3, m) along the road travelled, speed x ri.t."""
     control = np.hstack([run_controls(model, ri, speed_mps), np.zeros((len(ri.t), 7 * model.nmocap))])
     for c, _, _ in builder.CORNERS:
-        if ring.is_ring(model, c):
-            x0 = np.array(mocap_pos0[int(model.body(f"road_anchor_{c}").mocapid[0])], dtype=float)
-            ring.set_anchors(model, control, c, x0, speed_mps * ri.t, ri.height[c], ri.slope[c])
+        tyres.built(model, c).set_road_frame(model, control, c, mocap_pos0, speed_mps * ri.t, ri.height[c],
+                                             ri.slope[c])
     return control
+
+
+def set_inputs(model: mujoco.MjModel, data: mujoco.MjData, row: np.ndarray) -> None:
+    """One row of a run's inputs, as rollout reads it: ctrl, then the mocap positions and quaternions."""
+    nu, nm = model.nu, model.nmocap
+    data.ctrl[:] = row[:nu]
+    if nm:
+        data.mocap_pos[:] = row[nu:nu + 3 * nm].reshape(-1, 3)
+        data.mocap_quat[:] = row[nu + 3 * nm:nu + 7 * nm].reshape(-1, 4)
 
 
 def prepare(vehicle: Vehicle, spec: RunSpec = RunSpec(), reference: Vehicle | None = None,
@@ -358,7 +362,7 @@ def prepare(vehicle: Vehicle, spec: RunSpec = RunSpec(), reference: Vehicle | No
             if j >= 0:
                 data.qvel[model.jnt_dofadr[j]] = -v / r * float(model.jnt_axis[j][1])
     control = run_inputs(model, ri, v, data.mocap_pos)
-    ring.set_inputs(model, data, control[0])
+    set_inputs(model, data, control[0])
     mujoco.mj_forward(model, data)
     state = np.zeros(mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_FULLPHYSICS))
     mujoco.mj_getState(model, data, state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
@@ -367,7 +371,7 @@ def prepare(vehicle: Vehicle, spec: RunSpec = RunSpec(), reference: Vehicle | No
         name = model.sensor(i).name
         if name.startswith("length_"):
             refs[name] = float(data.sensordata[model.sensor_adr[i]])
-    cspec = int(mujoco.mjtState.mjSTATE_CTRL) | (ring.MOCAP_SPEC if model.nmocap else 0)
+    cspec = int(mujoco.mjtState.mjSTATE_CTRL) | (MOCAP_SPEC if model.nmocap else 0)
     return PreparedRun(spec, model, state, control[None], nstep, refs, data.sensordata.copy(), cspec, ri, window)
 
 
@@ -431,7 +435,7 @@ def mark_stopped(prep: PreparedRun, state: np.ndarray, sd: np.ndarray) -> np.nda
 
 def apply_control(prep: PreparedRun, data: mujoco.MjData, step: int) -> None:
     """Set step ``step``'s inputs on ``data`` (ctrl, and the rigid rings' road anchors), as rollout does."""
-    ring.set_inputs(prep.model, data, prep.control[0, step])
+    set_inputs(prep.model, data, prep.control[0, step])
 
 
 CHUNK_STEPS = 1000  # rollout steps per call (~40 ms of work): Ctrl-C is seen between chunks
@@ -518,13 +522,9 @@ def postprocess(prep: PreparedRun, sd: np.ndarray, vehicle: Vehicle) -> RunResul
              for c, _, _ in builder.CORNERS}
     loads, strokes, fx, omega = {}, {}, {}, {}
     for c, axle_name, sign in builder.CORNERS:
-        loads[c] = _sensor(model, sd, f"tyre_load_{c}")[:, 0].copy()
         spin = model.joint(f"wheel_spin_{c}")
         omega[c] = -_sensor(model, sd, f"omega_{c}")[:, 0] * float(np.sign(model.jnt_axis[spin.id][1]))
-        if mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, f"slip_{c}") >= 0:  # a rigid ring
-            loads[c], fx[c] = ring.forces(model, sd, c)
-        else:
-            fx[c] = np.zeros_like(loads[c])
+        loads[c], fx[c] = tyres.built(model, c).forces(model, sd, c)
         design_z = si(builder.mirror(vehicle.axle(axle_name).hardpoints["wheel_centre"], sign))[2]
         strokes[c] = to_mm(_sensor(model, sd, f"wheel_pos_{c}")[:, 2] - design_z)
     window = prep.window if prep.window is not None else (spec.settle_s, float(t[-1]))

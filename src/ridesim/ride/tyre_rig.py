@@ -2,7 +2,7 @@
 
 The axle (the "carrier") slides along X only, held at the rig speed by a velocity servo;
 its height is the loaded radius at the corner's static load, r0 - rho(F_z). The wheel is
-built by the same code as in the car (model/ring.py), so what the rig measures is what the
+built by the same code as in the car (tyres/ring_mjcf.py), so what the rig measures is what the
 car has: the rim-fixed belt modes, the static vertical stiffness, and the forces over a
 road (F_z normal load, F_x longitudinal force positive forward, rim spin).
 """
@@ -16,11 +16,13 @@ from mujoco import rollout
 
 from ridesim.errors import UserError
 from ridesim.files import atomic_path
-from ridesim.model import builder, ring, statics
-from ridesim.ride import tyre
+from ridesim.model import builder, statics
+from ridesim.ride.run import MOCAP_SPEC, set_inputs
 from ridesim.roads import profiles as roads
 from ridesim.vehicle import bounds
-from ridesim.vehicle.rigid_ring import RingTyre
+from ridesim.tyres import rigid_ring, ring_mjcf
+from ridesim.tyres.cams import TandemCamParams, effective_profile
+from ridesim.tyres.ring_parameters import RingTyre
 from ridesim.vehicle.reader import Vehicle
 
 TIMESTEP_S = builder.TIMESTEP_S
@@ -55,7 +57,7 @@ def build(vehicle: Vehicle, axle_name: str, speed_mps: float = builder.DESIGN_SP
     h = rt.r0 - rt.deflection(fz)
     s = mujoco.MjSpec()
     s.option.timestep = TIMESTEP_S
-    s.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST  # as the car with rigid rings (ring.py)
+    s.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST  # as the car with rigid rings (ring_mjcf.py)
     s.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
     s.option.gravity = [0.0, 0.0, -builder.GRAVITY]
     s.worldbody.add_site(name="road_origin", size=[0.01] * 3)
@@ -70,16 +72,21 @@ def build(vehicle: Vehicle, axle_name: str, speed_mps: float = builder.DESIGN_SP
     wheel.add_joint(name="wheel_spin_rig", type=mujoco.mjtJoint.mjJNT_HINGE, axis=a)
     wheel.explicitinertial = True
     wheel.mass, wheel.inertia = mass, list(inertia)
-    ring.add(s, carrier, "wheel_spin_rig", "rig", rt, fz, a, np.array([0.0, 0.0, 0.0]), speed_mps)
+    ring_mjcf.add(s, carrier, "wheel_spin_rig", "rig", rt, fz, a, np.array([0.0, 0.0, 0.0]), speed_mps)
     act = s.add_actuator(name="speed", trntype=mujoco.mjtTrn.mjTRN_SITE, target="axle_centre",
                          gear=[-1, 0, 0, 0, 0, 0])
     act.gaintype, act.biastype = mujoco.mjtGain.mjGAIN_FIXED, mujoco.mjtBias.mjBIAS_AFFINE
     act.gainprm[0] = SERVO_N_PER_MPS
     act.biasprm[:3] = [0.0, 0.0, -SERVO_N_PER_MPS]
-    ring.add_sensors(s, "rig")  # as in the car: what ring.forces reads
+    ring_mjcf.add_sensors(s, "rig")  # as in the car: what ring_mjcf.forces reads
     s.add_sensor(name="omega", type=mujoco.mjtSensor.mjSENS_JOINTVEL, objtype=mujoco.mjtObj.mjOBJ_JOINT,
                  objname="wheel_spin_rig")
     return Rig(rt, fz, s.compile(), h, rt.rolling_radius(fz))
+
+
+def estimated(tyre) -> dict[str, float]:
+    """The estimated .tir keys (the file lacked them) the rig's rigid ring of ``tyre`` runs on."""
+    return rigid_ring.TYRE.estimates(tyre)
 
 
 # --- modes -----------------------------------------------------------------------------
@@ -193,7 +200,7 @@ def vertical_stiffness(rig: Rig, step_m: float = 1e-3) -> float:
 def static_load_at(rig: Rig, axle_height: float) -> float:
     """The settled vertical load (N) of the compiled tyre with the axle at ``axle_height`` (m)."""
     d = settle(rig, axle_height)
-    return float(ring.forces(rig.model, d.sensordata[None], "rig")[0][0])
+    return float(ring_mjcf.forces(rig.model, d.sensordata[None], "rig")[0][0])
 
 
 # --- a run over a road -------------------------------------------------------------------
@@ -238,11 +245,11 @@ def run(vehicle: Vehicle, axle_name: str, road_spec, speed_kph: float, duration_
     m = rig.model
     m.opt.timestep = timestep_s
     t = np.arange(nstep) * timestep_s
-    a, b, c_exp, l_s = rig.ring.cams(rig.fz_static)  # as road_input.cam_params, at the rig's load
-    cams = tyre.TandemCamParams(radius=rig.ring.r0, a=a, b=b, c_exp=c_exp, l_s=l_s)
+    a, b, c_exp, l_s = rig.ring.cams(rig.fz_static)  # as the ring's enveloping in a run, at the rig's load
+    cams = TandemCamParams(radius=rig.ring.r0, a=a, b=b, c_exp=c_exp, l_s=l_s)
     dist = v * t - v * LEAD_IN_S
     grid = np.arange(min(dist[0], 0.0) - 1.0, dist[-1] + 1.0, 0.0005)
-    h_eff, s_eff = tyre.effective_profile(grid, road.height(grid, "left"), cams)
+    h_eff, s_eff = effective_profile(grid, road.height(grid, "left"), cams)
     height, slope = np.interp(dist, grid, h_eff), np.interp(dist, grid, s_eff)
     rate = np.interp(dist, grid, np.gradient(h_eff, grid)) * v
     d = settle(rig)
@@ -250,21 +257,22 @@ def run(vehicle: Vehicle, axle_name: str, road_spec, speed_kph: float, duration_
         d.qvel[m.jnt_dofadr[m.joint(f"{name}_rig").id]] = -v / rig.rolling_radius
     d.qvel[m.jnt_dofadr[m.joint("axle_x").id]] = -v
     control = np.zeros((nstep, m.nu + 7 * m.nmocap))
-    control[:, m.actuator("tyre_rig").id] = ring.normal_control(height, rate, slope, v, ring.free_radius(m, "rig"),
-                                                                rig.ring.k_z(rig.fz_static) / rig.ring.c_residual(rig.fz_static))
+    k_over_c = rig.ring.k_z(rig.fz_static) / rig.ring.c_residual(rig.fz_static)
+    control[:, m.actuator("tyre_rig").id] = ring_mjcf.normal_control(height, rate, slope, v,
+                                                                     ring_mjcf.free_radius(m, "rig"), k_over_c)
     control[:, m.actuator("speed").id] = v
-    ring.set_anchors(m, control, "rig", d.mocap_pos[m.body("road_anchor_rig").mocapid[0]].copy(), v * t, height,
-                     slope)
-    ring.set_inputs(m, d, control[0])
+    ring_mjcf.set_anchors(m, control, "rig", d.mocap_pos[m.body("road_anchor_rig").mocapid[0]].copy(), v * t,
+                          height, slope)
+    set_inputs(m, d, control[0])
     mujoco.mj_forward(m, d)
     state = np.zeros(mujoco.mj_stateSize(m, mujoco.mjtState.mjSTATE_FULLPHYSICS))
     mujoco.mj_getState(m, d, state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
-    spec = int(mujoco.mjtState.mjSTATE_CTRL) | ring.MOCAP_SPEC
+    spec = int(mujoco.mjtState.mjSTATE_CTRL) | MOCAP_SPEC
     _, sd = rollout.rollout(m, mujoco.MjData(m), state[None], control[None], control_spec=spec, nstep=nstep)
     sd = sd[0]
     if not np.isfinite(sd).all():
         raise UserError(f"the tyre rig diverged at {speed_kph:g} km/h; try a smaller time step")
-    fz, fx = ring.forces(m, sd, "rig")
+    fz, fx = ring_mjcf.forces(m, sd, "rig")
     omega = -sd[:, m.sensor("omega").adr[0]]
     keep = t >= LEAD_IN_S
     return RigRun(t[keep] - LEAD_IN_S, fx[keep], fz[keep], omega[keep], height[keep], slope[keep], v)

@@ -1,1 +1,1 @@
-"""The vehicle file (TOML) read into a validated, immutable Vehicle (vehicle); run bounds (bounds), tyre property files (tir), force elements (force_elements), the rigid-ring tyre parameters (rigid_ring), roll rates at design (roll)."""
+"""The vehicle file (TOML) read into a validated, immutable Vehicle (reader); run bounds (bounds), force elements (force_elements), roll rates at design (roll). Tyres: ridesim.tyres."""

@@ -16,14 +16,13 @@ from typing import Any
 
 import numpy as np
 
-from ridesim import inputs, schema
+from ridesim import inputs, schema, tyres
 from ridesim.vehicle import bounds, force_elements as fe
-from ridesim.vehicle import tir as tirfile
 from ridesim.errors import UserError
 from ridesim.kinematics.linkage import AssemblyError, Linkage
-from ridesim.vehicle.rigid_ring import RingTyre
 from ridesim.kinematics.sdf import SDF_NAMES, Corner, spin_axis_from_alignment
 from ridesim.templates import TEMPLATES, Template
+from ridesim.tyres import TYRES, Tyre
 
 BUILTIN_NAME = "paper-sedan"
 SENSOR_NAMES = ("driver", "floor", "steering", "vip", "passenger")
@@ -66,59 +65,6 @@ class Spring:
     preload_n: float | None = None
     free_length_mm: float | None = None
     table: fe.Table | None = None
-
-
-TYRE_MODELS = ("rigid_ring", "envelope", "point")
-BELT_IYY_SHARE = 0.6  # an estimated belt spin inertia is at most this share of the wheel's (TNO example: 0.66 of the tyre's)
-_WARNED: set[str] = set()
-
-
-@dataclass(frozen=True)
-class Tyre:
-    """One axle's tyre. ``model``: ``rigid_ring`` (MF-Swift-class belt on the rim, from the
-    .tir keys in ``tir``), ``envelope`` (tandem-cam effective height on a radial spring) or
-    ``point`` (the raw road on the same spring). With a property file the four numbers
-    below are the file's unless the vehicle file gives them (then they override it)."""
-
-    free_radius_mm: float
-    stiffness_n_per_mm: float
-    damping_ns_per_m: float
-    width_mm: float
-    model: str = "envelope"
-    tir: dict[str, dict[str, float]] | None = None  # the .tir keys ridesim uses, by section (SI)
-    property_file: str | None = field(default=None, compare=False)  # where ``tir`` came from
-    estimated: dict[str, float] = field(default_factory=dict, compare=False)  # keys the file lacked (tir.ESTIMATES)
-    not_modelled: dict[str, float] = field(default_factory=dict, compare=False)  # keys set but not modelled
-
-    def ring_estimates(self) -> dict[str, float]:
-        """The estimated keys a rigid ring of this tyre runs on (the envelope tyre needs none of them)."""
-        return {k: v for k, v in self.estimated.items() if k in tirfile.RING_ONLY}
-
-    def warn(self, where: str) -> None:
-        """One warning line each for a rigid ring on estimated keys and for keys set but not modelled."""
-        import sys
-
-        origin = self.property_file or where
-        lines = ([tirfile.estimate_note(origin, self.ring_estimates())] if self.model == "rigid_ring"
-                 and self.ring_estimates() else []) + \
-                ([tirfile.not_modelled_note(origin, self.not_modelled)] if self.not_modelled else [])
-        if self.model != "rigid_ring" and self.tir is not None and not self.ring().is_linear:
-            lines.append(f"ridesim: warning: {origin}: the {self.model} tyre is a linear spring of VERTICAL_STIFFNESS "
-                         f"{self.tir['VERTICAL']['VERTICAL_STIFFNESS']:.6g} N/m (the slope at FNOMIN); the file's "
-                         "nonlinear vertical characteristic is used by the rigid ring")
-        for line in lines:
-            if line not in _WARNED:  # once per process, however often the car is loaded
-                _WARNED.add(line)
-                print(line, file=sys.stderr)
-
-    def ring(self) -> RingTyre:
-        """The rigid-ring parameters (needs ``tir``)."""
-        if self.tir is None:
-            raise VehicleError("the rigid_ring tyre needs a property_file (.tir) or a [tyre.tir] table")
-        return RingTyre(self.tir)
-
-    def with_model(self, model: str) -> "Tyre":
-        return replace(self, model=model)
 
 
 @dataclass(frozen=True)
@@ -224,17 +170,12 @@ class Vehicle:
 
     def with_tyre_model(self, model: str) -> "Vehicle":
         """The same car with every tyre's model replaced (``--tyre``)."""
-        if model not in TYRE_MODELS:
-            raise VehicleError(f"tyre model: found {model!r}, expected one of {', '.join(TYRE_MODELS)}")
+        kind = TYRES.get(model, "tyre model")
         v = self
         for ax in self.axles.values():
-            if ax.tyre.model != model:
-                if model == "rigid_ring" and ax.tyre.tir is None:
-                    raise VehicleError(f"{self.origin}: axles.{ax.position}.tyre: the rigid_ring model needs "
-                                       "property_file (an MF-Tyre/MF-Swift .tir file) or a [tyre.tir] table")
-                v = v.with_axle(replace(ax, tyre=ax.tyre.with_model(model)))
-                if model == "rigid_ring":
-                    v.axle(ax.position).tyre.warn(f"{self.origin}: axles.{ax.position}.tyre")
+            tyre = ax.tyre.with_kind(kind, f"{self.origin}: axles.{ax.position}.tyre", VehicleError)
+            if tyre is not ax.tyre:
+                v = v.with_axle(replace(ax, tyre=tyre))
         return v
 
     def to_dict(self) -> dict[str, Any]:
@@ -540,17 +481,8 @@ def _axle(rd: _Reader, d: Any, path: str, position: str) -> Axle:
             masses[k] = rd.number(m_doc, k, f"{path}.masses")
     damper = fe.read_damper(rd, d["damper"], f"{path}.damper") if "damper" in d else None
     spring = _spring(rd, d["spring"], f"{path}.spring", tpl, hps, damper)
-    tyre = _tyre(rd, d["tyre"], f"{path}.tyre", masses)
-    if tyre.tir is not None:
-        tyre.ring().check(rd.origin, masses["wheel_kg"], masses["wheel_inertia_kgm2"], path)
-    tp = f"{path}.tyre"
-    design_r = hps["wheel_centre"][2] - hps["tyre_contact"][2]
-    if not abs(tyre.free_radius_mm - design_r) <= 150.0:
-        raise rd.fail(f"{tp}.free_radius_mm", tyre.free_radius_mm, f"a free radius within 150 mm of the design "
-                      f"radius {design_r:g} mm (wheel centre above tyre_contact)")
-    if tyre.width_mm > tyre.free_radius_mm - 10.0:
-        raise rd.fail(f"{tp}.width_mm", tyre.width_mm, f"at most the free radius less 10 mm "
-                      f"({tyre.free_radius_mm - 10:g} mm), so that a rim fits")
+    tyre = tyres.read(rd, d["tyre"], f"{path}.tyre", masses)
+    tyre.kind.check_axle(rd, tyre, masses, hps["wheel_centre"][2] - hps["tyre_contact"][2], path)
     targets = _targets(rd, d["targets"], f"{path}.targets", axle_frs(tpl, position))
     stops = {name: fe.read_stop(rd, d[name], f"{path}.{name}", targets.travel_mm, name == "bump_stop")
              for name in ("bump_stop", "rebound_stop") if name in d}
@@ -583,96 +515,6 @@ def _anti_roll_bar(rd: _Reader, d: Any, path: str, tpl: Template) -> AntiRollBar
         raise rd.fail(f"{path}.link_lower_mm", list(lower), "a drop link that turns the lever (it lies along "
                       "the lever, where the lever cannot follow the wheel)")
     return AntiRollBar(rate, attach, pivot, upper, lower)
-
-
-_TYRE_KEYS = {  # vehicle-file key -> (.tir section, key, factor to SI, bounds in the vehicle file's unit)
-    "free_radius_mm": ("DIMENSION", "UNLOADED_RADIUS", 1e-3, (100.0, 1500.0)),
-    "stiffness_n_per_mm": ("VERTICAL", "VERTICAL_STIFFNESS", 1e3, (10.0, 1e4)),
-    "damping_ns_per_m": ("VERTICAL", "VERTICAL_DAMPING", 1.0, (0.0, 1e5)),
-    "width_mm": ("DIMENSION", "WIDTH", 1e-3, (50.0, 1000.0)),
-}
-
-
-def _tyre(rd: _Reader, d: Any, path: str, masses: dict) -> Tyre:
-    """[tyre]: the model, an optional .tir property file and [tyre.tir] overrides, then the
-    four vehicle-file numbers (which override the file's). An estimated BELT_IYY is held to
-    BELT_IYY_SHARE of the wheel's spin inertia (``masses``: the axle's; the wheel includes the tyre)."""
-    rd.table(d, path, (), ("model", "property_file", "tir") + tuple(_TYRE_KEYS))
-    model = rd.choice(d, "model", path, TYRE_MODELS) if "model" in d else "envelope"
-    tir, source, estimated, not_modelled = None, None, {}, {}
-    if "property_file" in d:
-        name = d["property_file"]
-        if not isinstance(name, str) or not name.strip() or "\0" in name:
-            raise rd.fail(f"{path}.property_file", name, "the name of an MF-Tyre/MF-Swift .tir file")
-        p = _find_property_file(rd, name, f"{path}.property_file")
-        source = str(p)
-        f = tirfile.read(p)
-        tir, estimated, not_modelled = f.used(), dict(f.estimated), dict(f.not_modelled)
-    if "tir" in d:
-        tir = {sec: dict(keys) for sec, keys in (tir or {}).items()}
-        over = rd.table(d["tir"], f"{path}.tir", (), tirfile.SECTIONS)
-        for sec, keys in over.items():
-            allowed = tirfile.section_keys(sec)
-            rd.table(keys, f"{path}.tir.{sec}", (), allowed)
-            if sec == "DEFLECTION_LOAD_CURVE":
-                tir[sec] = tirfile.check_curve(keys, f"{rd.origin}: {path}.tir")
-                continue
-            for key, v in keys.items():
-                tir.setdefault(sec, {})[key] = tirfile.check_value(v, sec, key, f"{rd.origin}: {path}.tir")
-                estimated.pop(key, None)
-        missing = [f"{sec}.{key}" for sec, key in tirfile.USED if key not in tir.get(sec, {})
-                   and key not in tirfile.ESTIMATES]
-        if missing:
-            raise VehicleError(f"{rd.origin}: {path}.tir.{missing[0]}: missing; expected every key ridesim reads "
-                               "(or a property_file that gives them)")
-        for key, value in tirfile.estimates_for(tir).items():
-            estimated[key] = value
-    values = {}
-    for key, (sec, tkey, factor, (lo, hi)) in _TYRE_KEYS.items():
-        if key in d:
-            values[key] = rd.number(d, key, path, lo=lo, hi=hi)
-            if tir is not None:
-                given = float(f"{values[key] * factor:.12g}")  # unit change without a rounding trail
-                if tkey == "VERTICAL_STIFFNESS" and not math.isclose(given, tir[sec].get(tkey, -1.0), rel_tol=1e-9):
-                    tir["VERTICAL"].pop("Q_FZ1", None)  # another stiffness replaces the file's characteristic
-                    tir.pop("DEFLECTION_LOAD_CURVE", None)
-                tir[sec][tkey] = given
-        elif tir is not None:
-            values[key] = float(f"{tir[sec][tkey] / factor:.12g}")
-            if not lo <= values[key] <= hi:
-                raise rd.fail(f"{path}.{key}", values[key], f"a number in {lo:g}..{hi:g} (from {source or 'tir'} "
-                              f"[{sec}] {tkey})")
-        else:
-            raise VehicleError(f"{rd.origin}: {path}.{key}: missing; expected {_describe(key)} "
-                               "(or a property_file that gives it)")
-    if model == "rigid_ring" and tir is None:
-        raise VehicleError(f"{rd.origin}: {path}.model: 'rigid_ring' needs property_file (an MF-Tyre/MF-Swift .tir "
-                           "file) or a [tyre.tir] table")
-    if tir is not None and "BELT_IYY" in estimated:
-        cap = float(f"{BELT_IYY_SHARE * masses['wheel_inertia_kgm2'][1]:.4g}")
-        if tir["INERTIA"]["BELT_IYY"] > cap:
-            tir["INERTIA"]["BELT_IYY"] = estimated["BELT_IYY"] = cap
-    tyre = Tyre(values["free_radius_mm"], values["stiffness_n_per_mm"], values["damping_ns_per_m"],
-                values["width_mm"], model, tir, source, estimated, not_modelled)
-    if tir is not None:
-        tirfile.check_vertical(tir, f"{rd.origin}: {path}.tir")
-        tyre.warn(f"{rd.origin}: {path}")
-    return tyre
-
-
-def _find_property_file(rd: _Reader, name: str, key: str) -> Path:
-    """A relative name is looked up beside the vehicle file, then among ridesim's own tyre files."""
-    p = Path(name)
-    if p.is_absolute():
-        return p
-    builtin = Path(str(resources.files("ridesim").joinpath("data")))
-    places = ([rd.base_dir] if rd.base_dir is not None else []) + [builtin]
-    for folder in places:
-        if (folder / p).exists():
-            return folder / p
-    raise VehicleError(f"{rd.origin}: {key}: no file {name!r} in {' or '.join(str(f) for f in places)}; "
-                       "expected an MF-Tyre/MF-Swift .tir file (a relative name is looked up beside the vehicle "
-                       "file, then among ridesim's own tyre files)")
 
 
 def export_files(v: Vehicle, path: str | Path) -> list[tuple[Path, str]]:

@@ -13,7 +13,7 @@ The vertical characteristic F_z(rho) (vertical.py: VERTICAL_STIFFNESS with Q_FZ2
 or a DEFLECTION_LOAD_CURVE): a linear one (Q_FZ2 = 0) is the residual spring above; a nonlinear
 one makes the residual (contact) force a cubic in the penetration p, F_c = a p + b p^2 + c p^3,
 fitted (relative least squares, F_z 0.05..2.5 FNOMIN) so that in series with the linear c_b it
-gives the file's F_z(rho): p(F) = rho(F) - F/c_b (``contact_polynomial``; model/ring.py splits
+gives the file's F_z(rho): p(F) = rho(F) - F/c_b (``contact_polynomial``; ring_mjcf.py splits
 it into the normal actuator and a pull-only cable to a point far above the road).
 Residual damping: DAMP_RESIDUAL x c_vr when the file gives DAMP_RESIDUAL, else VERTICAL_DAMPING.
 
@@ -40,7 +40,7 @@ from functools import cached_property
 import numpy as np
 
 from ridesim.errors import UserError
-from ridesim.vehicle import vertical
+from ridesim.tyres import vertical
 
 
 @dataclass(frozen=True)

@@ -40,7 +40,8 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from ridesim.vehicle.rigid_ring import RingTyre
+from ridesim.tyres.base import tilted
+from ridesim.tyres.ring_parameters import RingTyre
 
 PATCH_IYY = 1e-3  # kg m^2: near-massless contact patch base (0.2 % of a belt)
 TOP_M = 20.0  # m: the contact cable's upper end above the road (a 1 mm offset tilts it by 5e-5 rad)
@@ -124,11 +125,6 @@ def add(spec: mujoco.MjSpec, carrier, wheel_joint: str, c: str, ring: RingTyre, 
         cable.stiffness, cable.springlength = [c_vr, b, c3], [0.0, TOP_M - ring.r0]
 
 
-def is_ring(model: mujoco.MjModel, c: str) -> bool:
-    """Whether corner c's tyre is a rigid ring (its normal force acts in a road-anchor frame)."""
-    return mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, f"road_anchor_{c}") >= 0
-
-
 def add_sensors(spec: mujoco.MjSpec, c: str) -> None:
     """What ``forces`` reads: the normal force, the slip force and the normal's direction, and
     the contact cable's length where there is one."""
@@ -185,18 +181,6 @@ def set_anchors(model: mujoco.MjModel, control: np.ndarray, c: str, x0: np.ndarr
         control[:, nu + 3 * k:nu + 3 * k + 3], control[:, nu + 3 * nm + 4 * k:nu + 3 * nm + 4 * k + 4] = p, quat
 
 
-MOCAP_SPEC = int(mujoco.mjtState.mjSTATE_MOCAP_POS) | int(mujoco.mjtState.mjSTATE_MOCAP_QUAT)
-
-
-def set_inputs(model: mujoco.MjModel, data: mujoco.MjData, row: np.ndarray) -> None:
-    """One row of a run's inputs, as rollout reads it: ctrl, then the mocap positions and quaternions."""
-    nu, nm = model.nu, model.nmocap
-    data.ctrl[:] = row[:nu]
-    if nm:
-        data.mocap_pos[:] = row[nu:nu + 3 * nm].reshape(-1, 3)
-        data.mocap_quat[:] = row[nu + 3 * nm:nu + 7 * nm].reshape(-1, 4)
-
-
 def anchor_path(x0: np.ndarray, distance: np.ndarray, slope: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Mocap anchor poses of one wheel over a run: positions (N, 3) and quaternions (N, 4).
 
@@ -211,19 +195,6 @@ def anchor_path(x0: np.ndarray, distance: np.ndarray, slope: np.ndarray) -> tupl
     pos[:, 1] = x0[1]
     pos[:, 2] = 0.0
     return pos, tilted(np.arctan(slope))
-
-
-def anchor_tilt(quat: np.ndarray) -> np.ndarray:
-    """The tilt beta (rad) about Y of anchor quaternions (..., 4) made by ``anchor_path``: atan(slope)."""
-    return 2.0 * np.arctan2(quat[..., 2], quat[..., 0])
-
-
-def tilted(beta) -> np.ndarray:
-    """The anchor quaternions (..., 4) of frames tilted by beta (rad, any shape) about Y."""
-    beta = np.asarray(beta, dtype=float)
-    quat = np.zeros(beta.shape + (4,))
-    quat[..., 0], quat[..., 2] = np.cos(0.5 * beta), np.sin(0.5 * beta)
-    return quat
 
 
 def normal_height(height: np.ndarray, slope: np.ndarray, r0: float) -> np.ndarray:

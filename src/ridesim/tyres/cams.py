@@ -81,6 +81,18 @@ class TandemCamParams:
             raise TyreError(f"TandemCamParams radius and l_s must be > 0 m, found {self}")
         _check_cam(self.a, self.b, self.c_exp)
 
+    def __call__(self, x, h) -> tuple[np.ndarray, np.ndarray]:
+        """Effective height (m) and slope (-) of these cams on the road h (m) over the uniform grid x (m)."""
+        return effective_profile(x, h, self)
+
+
+@dataclass(frozen=True)
+class PointFollower:
+    """No enveloping: the raw road and its gradient (``point_follower``)."""
+
+    def __call__(self, x, h) -> tuple[np.ndarray, np.ndarray]:
+        return point_follower(x, h)
+
 
 def _check_cam(a, b, c_exp) -> None:
     """Validate cam semi-axes a, b (m) and exponent c_exp."""

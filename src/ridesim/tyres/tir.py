@@ -88,7 +88,7 @@ _ZERO_IS_ABSENT = {"RIM_RADIUS", "MASS", "BELT_MASS", "BELT_IYY", "Q_FZ1"}  # fi
 # key -> (value or a function of the file's SI values, where it comes from)
 _TNO = "TNO MF-Swift 6.2 example 205/60R15 (reference/tyre_data.md)"
 _MFDOC = "MF-Tyre/MF-Swift documentation default (reference/ride_components.md)"
-_CAMS = "MF-Swift default (ride/tyre.py TandemCamParams)"
+_CAMS = "MF-Swift default (tyres/cams.py TandemCamParams)"
 ESTIMATES: dict[str, tuple] = {
     "FREQ_LONG": (80.0, _MFDOC), "DAMP_LONG": (0.04, _MFDOC),
     "FREQ_WINDUP": (70.0, _MFDOC), "DAMP_WINDUP": (0.04, _MFDOC),
@@ -398,7 +398,7 @@ def _curve(rows, name: str, factors: dict, origin: str) -> tuple[list[float], li
 def _vertical(flat: dict, curves: dict, origin: str, fmt: str, missing) -> None:
     """The vertical characteristic: DEFLECTION_LOAD_CURVE, else Q_FZ1/Q_FZ2, else VERTICAL_STIFFNESS
     (with Q_FZ2); VERTICAL_STIFFNESS is set to the characteristic's slope at FNOMIN."""
-    from ridesim.vehicle import vertical
+    from ridesim.tyres import vertical
 
     r0, fz0 = flat["UNLOADED_RADIUS"], flat["FNOMIN"]
     if "DEFLECTION_LOAD_CURVE" in curves:
@@ -426,7 +426,7 @@ def _vertical(flat: dict, curves: dict, origin: str, fmt: str, missing) -> None:
 
 def check_vertical(tir: dict, origin: str) -> None:
     """The keys must give a vertical characteristic (Q_FZ2 small enough for VERTICAL_STIFFNESS)."""
-    from ridesim.vehicle import vertical
+    from ridesim.tyres import vertical
 
     try:
         vertical.characteristic(tir)
@@ -472,7 +472,7 @@ def _check_rim(si: dict, origin: str) -> None:
     rim = si["DIMENSION"].get("RIM_RADIUS")
     if rim is None:
         return
-    from ridesim.vehicle import vertical
+    from ridesim.tyres import vertical
 
     r0 = si["DIMENSION"]["UNLOADED_RADIUS"]
     loaded = r0 - vertical.characteristic(si).deflection(si["VERTICAL"]["FNOMIN"])
