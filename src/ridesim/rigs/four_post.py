@@ -8,7 +8,7 @@ vehicle file's; each takes its post as it takes a road (ride.run_controls: heigh
 normal force takes the post's height along the vertical). What holds the car longitudinally
 at rest: the speed servo with its set point 0 m/s, a 20 kN s/m damper on the chassis CG along
 the body's x axis (builder.SPEED_GAIN_N_PER_MPS), and, on rigid rings, each contact patch,
-whose slip damper K_x / V is taken at 0.1 m/s at rest (ring.slip_damping: stiff, so the patch
+whose slip damper K_x / V is taken at 0.1 m/s at rest (ring_mjcf.slip_damping: stiff, so the patch
 is in effect pinned to its post through the contact stiffness K_x / sigma_c). The envelope
 and point tyres have no longitudinal force: their car is held by the servo alone.
 

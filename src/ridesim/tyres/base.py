@@ -27,7 +27,6 @@ import numpy as np
 from ridesim import schema
 from ridesim.errors import UserError
 from ridesim.tyres import tir as tirfile
-from ridesim.tyres.cams import TandemCamParams
 from ridesim.tyres.ring_parameters import RingTyre
 
 BELT_IYY_SHARE = 0.6  # an estimated belt spin inertia is at most this share of the wheel's (TNO example: 0.66 of the tyre's)
@@ -313,5 +312,3 @@ def frame_tilt(quat: np.ndarray) -> np.ndarray:
     """The tilt beta (rad) about Y of frame quaternions (..., 4) made by ``tilted``."""
     return 2.0 * np.arctan2(quat[..., 2], quat[..., 0])
 
-
-__all__ = ["TandemCamParams", "Tyre", "TyreModel"]
