@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import iso_runs
-from ridesim.linear import model as linear, response as linear_response
+from ridesim.linear import model as linear
 from ridesim import tyres
 from ridesim.ride import run as ride
 from ridesim.tyres import ring_mjcf as ring

@@ -2,7 +2,6 @@
 r_e(F_z) at that load (a flat-road load sweep on the rig)."""
 from __future__ import annotations
 
-import mujoco
 import numpy as np
 import pytest
 
