@@ -43,7 +43,7 @@ def _fe_twin(v: vehicle.Vehicle, folder: Path):
     doc.pop("seats", None)
     seatless = vehicle.parse(tomli_w.dumps(doc), "<seatless twin>", v.folder)
     modal.export_npz(seatless.with_tyre_model("envelope"), folder / "lumps.npz")
-    doc["body"]["flex"] = fe_frame.lumped_fe_flex(doc, [lump.name for lump in _lumps(v)])
+    doc["body"]["flex"] = fe_frame.lumped_fe_flex(doc, _lumps(v))
 
     def load(tyre: str) -> vehicle.Vehicle:
         for axle in doc["axles"].values():

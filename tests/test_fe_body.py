@@ -103,7 +103,7 @@ def test_free_vibration_of_the_compiled_body(frame, files):
     data = mujoco.MjData(model)
     for j, mid in enumerate(plan.kept.mode_id):
         # the frame's own shape (not the file's) along the model's node slides
-        shape = np.concatenate([rows @ frame.phi[mid - 1][k, :3] for k, rows in b.body.node_axes.items()])
+        shape = np.concatenate([rows @ frame.phi[mid - 1][k, :6] for k, rows in b.body.node_axes.items()])
         mujoco.mj_resetData(model, data)
         amp = 1e-3 / np.abs(shape).max()  # 1 mm at the largest node motion
         data.qpos[padr] = np.linalg.solve(b.body.coords, amp * np.eye(len(padr))[j])
@@ -173,9 +173,6 @@ def _lumped_as_fe(tmp_path: Path, source: Path | None = None, ring: bool = False
     builtin = resources.files("ridesim").joinpath("data/paper_sedan.toml").read_text()
     doc = tomllib.loads(source.read_text() if source else builtin)
     doc.pop("seats", None)  # a seat stands on a body lump (ridesim.seats): an FE body has none
-    if source is None:  # the built-in car's bushings strain with the mount's rotation, which an FE node
-        for axle in doc["axles"].values():  # does not pass on: with them the round trip is 1.4 % off
-            axle.pop("bushings", None)       # (docs/fe-body.md, Limits); the rigid-joint car is the truth here
     if ring or source is None:
         _ring_tyres(doc)
         for axle in doc["axles"].values():  # the .tir beside the built-in file, by absolute path
@@ -184,7 +181,7 @@ def _lumped_as_fe(tmp_path: Path, source: Path | None = None, ring: bool = False
     lumped = tmp_path / "lumped.toml"
     lumped.write_text(tomli_w.dumps(doc))
     assert cli.main(["body", "export-npz", "--vehicle", str(lumped), str(tmp_path / "lumps.npz")]) == 0
-    doc["body"]["flex"] = fe_frame.lumped_fe_flex(doc, [l.name for l in lumped_body.layout(vehicle.load(lumped))])
+    doc["body"]["flex"] = fe_frame.lumped_fe_flex(doc, lumped_body.layout(vehicle.load(lumped)))
     path = tmp_path / "fe.toml"
     path.write_text(tomli_w.dumps(doc))
     return lumped, path
@@ -192,9 +189,11 @@ def _lumped_as_fe(tmp_path: Path, source: Path | None = None, ring: bool = False
 
 @pytest.mark.parametrize("tyre", ["rigid_ring", "envelope"])
 def test_lumped_body_round_trip_gives_the_lumped_cars_ride(builtin, tmp_path, tyre):
-    """The lumped body as FE modes (all 15 elastic modes, six rigid ones dropped) in the
-    modal-coordinate model: the paper's test, at the model's own step, gives the lumped
-    car's mean RMSI within 1 % on either tyre (the rigid ring: 0.8 ms, implicitfast)."""
+    """The built-in car's lumped body (its bushings, powertrain mounts and all) as FE modes (all
+    15 elastic modes, six rigid ones dropped) in the modal-coordinate model: the paper's test,
+    at the model's own step, gives the lumped car's mean RMSI within 1 % on either tyre (the
+    rigid ring: 0.8 ms, implicitfast). The bushings strain with the mount lump's rotation,
+    which the FE node passes on through its hinges (without them: 1.4 % off on the ring)."""
     lumped_path, path = _lumped_as_fe(tmp_path)
     v = vehicle.load(path).with_tyre_model(tyre)
     modes = modal.modes(v)
@@ -256,9 +255,10 @@ def test_node_slides_follow_what_hangs_on_each_node(files):
     for v in (plain, bushed):
         b = builder.build(v, textures=False)[1]
         node = {key: b.body.plan.point_node[key] for key in ("fr.strut_top", "fr.tie_rod_inner", "rr.spring_upper")}
-        assert np.allclose(b.body.node_axes[node["fr.strut_top"]], np.eye(3))
-        assert b.body.node_axes[node["fr.tie_rod_inner"]].shape == (1, 3)
-        assert b.body.node_axes[node["rr.spring_upper"]].shape == (1, 3)  # the spring; its carrier rides free
+        assert np.allclose(b.body.node_axes[node["fr.strut_top"]], np.eye(6))  # the strut turns with its node
+        assert b.body.node_axes[node["fr.tie_rod_inner"]].shape == (1, 6)
+        assert not b.body.node_axes[node["fr.tie_rod_inner"]][0, 3:].any()  # a link's end: a slide along it
+        assert b.body.node_axes[node["rr.spring_upper"]].shape == (1, 6)  # the spring; its carrier rides free
 
 
 @pytest.mark.parametrize("example, step_s", [("sla_sedan.toml", None), ("sedan_force_elements.toml", 0.0005)])

@@ -85,9 +85,9 @@ class Part(ABC):
         """What needs the whole car in place (called after the corners)."""
 
     @abstractmethod
-    def hosts(self) -> list:
-        """The bodies under the core that move with the body's elastic motion (lumps, FE node
-        bodies), each at its design position: what a powertrain mount is fixed to."""
+    def host(self, key: str, pos_m: np.ndarray):
+        """The body under the core that the body point ``key`` (``"powertrain.<mount>"``, at
+        ``pos_m``, body frame) is fixed to: the nearest lump, or the point's FE node body."""
 
 
 @dataclass(frozen=True)

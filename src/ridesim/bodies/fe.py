@@ -25,7 +25,8 @@ if TYPE_CHECKING:
 
 NAME = "fe"
 LENGTH_UNITS = tuple(fe_modes.LENGTH_UNITS)
-NODE_GROUPS = ("fl", "fr", "rl", "rr", "sensors")  # the corners' body-side hardpoints, the sensors
+NODE_GROUPS = ("fl", "fr", "rl", "rr", "sensors", "powertrain")  # the corners' body-side hardpoints, the sensors,
+# the powertrain's mounts
 NODE_TOLERANCE_MM = 50.0
 
 NODES = schema.Section("body.flex.nodes.<group>", "FE node ids by point name: a corner's body-side hardpoint "
@@ -117,7 +118,8 @@ class FESource(BodySource):
         return FEFlex(**out)
 
     def rigid(self, vehicle: Vehicle):
-        m, cg, inertia = fe_modes.rigid_properties(fe_modes.read(vehicle.body["flex"]))
+        m, cg, inertia = fe_modes.with_powertrain(*fe_modes.rigid_properties(fe_modes.read(vehicle.body["flex"])),
+                                                  getattr(vehicle, "powertrain", None))
         return m, np.asarray(cg, float) / MM, inertia
 
     def prepare(self, vehicle: Vehicle, models: Models) -> None:
@@ -145,9 +147,9 @@ class FESource(BodySource):
         rot = data.body("chassis").xmat.reshape(3, 3)
         jac = []
         for k, axes in part.node_axes.items():
-            jp = np.zeros((3, model.nv))
-            mujoco.mj_jacBody(model, data, jp, None, model.body(plan.node_name(k)).id)
-            jac.append(axes @ rot.T @ jp)  # node displacement along its slides (body axes) per qvel
+            jp, jr = np.zeros((3, model.nv)), np.zeros((3, model.nv))
+            mujoco.mj_jacBody(model, data, jp, jr, model.body(plan.node_name(k)).id)
+            jac.append(axes @ np.vstack([rot.T @ jp, rot.T @ jr]))  # node motion along its DOFs (body axes) per qvel
         jac = np.vstack(jac)
         kept = plan.kept
         fe_shapes = fe_ritz.node_shapes(kept, part.node_axes)

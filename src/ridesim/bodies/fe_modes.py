@@ -336,12 +336,30 @@ def rigid_properties(fe: FEModes) -> tuple[float, np.ndarray, np.ndarray]:
     return total, cg, inertia
 
 
-def check_against_body(fe: FEModes, body: dict, origin: str) -> None:
-    """The vehicle file's [body] must describe the same body as the FE masses (stated tolerances)."""
-    m, cg, inertia = rigid_properties(fe)
+def with_powertrain(m: float, cg_m: np.ndarray, inertia: np.ndarray, powertrain) -> tuple[float, np.ndarray,
+                                                                                        np.ndarray]:
+    """The rigid body (kg, m, kg m^2 about its CG) of an FE structure and the powertrain that hangs
+    on it (``powertrain``: None, or its mass_kg, cg_mm and 3 x 3 inertia): the body the vehicle
+    file's [body] states. An FE file holds the structure; the powertrain is a subsystem of its own."""
+    if powertrain is None:
+        return m, cg_m, inertia
+    mp, cp = powertrain.mass_kg, np.asarray(powertrain.cg_mm, float) * 1e-3
+    total = m + mp
+    cg = (m * cg_m + mp * cp) / total
+
+    def shift(d):
+        return d @ d * np.eye(3) - np.outer(d, d)
+
+    return total, cg, inertia + m * shift(cg_m - cg) + powertrain.inertia + mp * shift(cp - cg)
+
+
+def check_against_body(m: float, cg: np.ndarray, inertia: np.ndarray, source: str, body: dict, origin: str,
+                       what: str = "the FE masses") -> None:
+    """The vehicle file's [body] must describe the same body as the FE masses (``m``, ``cg`` m,
+    ``inertia`` about it; with the powertrain where the car has one), within stated tolerances."""
     cg_mm = cg * 1e3
     if abs(m / body["mass_kg"] - 1) > MASS_TOL:
-        raise FEError(f"{origin}: body.mass_kg: found {body['mass_kg']:g} kg, but the FE masses of {fe.source} "
+        raise FEError(f"{origin}: body.mass_kg: found {body['mass_kg']:g} kg, but {what} of {source} "
                       f"total {m:.1f} kg; expected them to agree within {100 * MASS_TOL:g} %")
     dist = float(np.linalg.norm(cg_mm - np.array(body["cg_mm"])))
     if dist > CG_TOL_MM:

@@ -4,11 +4,12 @@ Design (``[body.flex] source = "fe"``; docs/fe-body.md):
 - the ``chassis`` core on the free joint carries the FE body's rigid mass, CG and inertia
   (from the FE masses), less 0.01 kg per node body;
 - each FE node that carries a body-side hardpoint or a sensor is a body ``fe_node_<id>``
-  under the core on up to three slides (``FEPart.axes``: x, y, z where a part hangs on it
-  or a sensor sits on it; along the tendons that end on it otherwise), each with its
-  FE node mass (at least ``NODE_ELASTIC_MIN_KG``) as armature (elastic motion only),
-  held by a tendon equality at
-  u = sum_j phi_j(node) q_j along that slide. Suspension parts hang from these node
+  under the core on up to three slides and three hinges (``FEPart.axes``: x, y, z where a
+  part hangs on it or a sensor sits on it, and the rotations about x, y, z where a part
+  hangs on it and the file's shapes turn it; along the tendons that end on it otherwise),
+  each with its FE node mass or inertia (at least ``NODE_ELASTIC_MIN_KG`` /
+  ``NODE_ELASTIC_MIN_KGM2``) as armature (elastic motion only), held by a tendon equality at
+  u = sum_j phi_j(node) q_j along that DOF. Suspension parts hang from these node
   bodies (or end on sites on them), so their forces load the modes through the
   constraints, and the node moves with the body's rigid motion plus its modal one;
 - the modal DOFs ``fe_coord_<i>`` (world-hung 1 kg slides along world X; gravity does
@@ -20,8 +21,8 @@ Design (``[body.flex] source = "fe"``; docs/fe-body.md):
   model's free-free modes are the FE modes.
 
 Limits: linear, small deflections in the core frame (no geometric stiffening, no
-rigid/elastic inertia coupling beyond the linear one); node rotations are not passed to
-the attached parts, a node that only ends links moves only along them (their length
+rigid/elastic inertia coupling beyond the linear one); a sensor's node passes its
+translation only, a node that only ends links moves only along them (their length
 changes to first order), and a part on a joint to the body rides on one node (a McPherson
 lower arm's hinge on its nearer bush's node, see ``Mount``); truncated modes are infinitely stiff (modal truncation);
 the highest kept mode needs about 20 steps per period for accuracy (100 Hz at 0.5 ms) and
@@ -47,9 +48,14 @@ MODE_BODY_KG = 1.0  # each modal DOF p_i (T^T M_r T = I: unit mass in its own co
 # the least elastic mass a node body carries: with less, the implicit step of a damper on it
 # errs (docs/fe-body.md: 2 kg gave +3 % RMSI at 0.8 ms against 0.25 ms, 10 kg +0.5 %)
 NODE_ELASTIC_MIN_KG = 10.0
+# the least elastic inertia of a node's hinge: with 0.05 kg m^2 the built-in car's round trip
+# diverged at 0.8 ms (its strut-top and lower-arm bushings turn the node); 0.5 and 5 ran,
+# within 0.2 % of the lumped car's RMSI (docs/fe-body.md)
+NODE_ELASTIC_MIN_KGM2 = 0.5
 MODAL_MASS_FLOOR = 0.2  # the modal DOFs keep at least this share of any kept mode's modal mass
 MAX_MODE_HZ_TIMES_DT = 0.25  # a kept mode above 0.25 / dt (500 Hz at 0.5 ms, 312 Hz at 0.8 ms) is refused
-AXES = "xyz"
+AXES = ("x", "y", "z", "rx", "ry", "rz")
+ROTATION_SHARE = 1e-9  # a node whose shapes turn it by less than this share of the largest turn gets no hinges
 JOINT_DOFS = {mujoco.mjtJoint.mjJNT_SLIDE: 1, mujoco.mjtJoint.mjJNT_HINGE: 1, mujoco.mjtJoint.mjJNT_BALL: 3,
               mujoco.mjtJoint.mjJNT_FREE: 6}
 
@@ -95,7 +101,10 @@ def _make_plan(vehicle: Vehicle, points: dict[str, tuple[str, np.ndarray]], time
         raise FEError(f"{origin}: body.flex: mode {kept.mode_id[j]} at {kept.freq_hz[j]:.0f} Hz is above {top:.0f} Hz, "
                       f"more than the {timestep_s * 1e3:g} ms time step can integrate; keep fewer modes (modes or "
                       "max_hz)")
-    fe_modes.check_against_body(fe, vehicle.body, origin)
+    pt = getattr(vehicle, "powertrain", None)
+    m, cg, inertia = fe_modes.with_powertrain(*fe_modes.rigid_properties(fe), pt)
+    fe_modes.check_against_body(m, cg, inertia, fe.source, vehicle.body, origin,
+                                "the FE masses" if pt is None else "the FE masses and the powertrain")
     by_id = {f"{g}.{k}": nid for g, table in flex.nodes.items() for k, nid in table.items()}
     unknown = sorted(set(by_id) - set(points))
     if unknown:
@@ -105,35 +114,44 @@ def _make_plan(vehicle: Vehicle, points: dict[str, tuple[str, np.ndarray]], time
                       f"{', '.join(allowed)}")
     point_node = fe_modes.map_points(fe, points, by_id, flex.node_tolerance_mm, origin)
     nodes = tuple(sorted(set(point_node.values())))
-    m, cg, inertia = fe_modes.rigid_properties(fe)
     return Plan(fe, kept, point_node, nodes, m, cg, inertia)
 
 
 def node_shapes(kept: fe_modes.KeptModes, axes: dict[int, np.ndarray]) -> np.ndarray:
-    """Phi_a (n_slides x k): the kept modes' translations (m) along every node slide, in the
-    order of ``axes`` (node index -> slide axes as rows, body frame)."""
-    return np.vstack([a @ kept.phi[:, k, :3].T for k, a in axes.items()])
+    """Phi_a (n_dofs x k): the kept modes' motion along every node DOF (m on a slide, rad on a
+    hinge), in the order of ``axes`` (node index -> DOF rows [axis, 0] for a slide, [0, axis]
+    for a hinge, body frame)."""
+    return np.vstack([a @ kept.phi[:, k, :].T for k, a in axes.items()])
 
 
 def elastic_split(p: Plan, axes: dict[int, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
     """Share the kept modes' kinetic energy between the node bodies and the modal DOFs.
 
     Each node body carries its FE node mass m_a (at least ``NODE_ELASTIC_MIN_KG``) in its
-    elastic motion along its slides (as armature, so none of it moves with the rigid body: the core keeps the rigid mass),
+    elastic motion along its slides, and its FE inertia about each hinge axis (at least
+    ``NODE_ELASTIC_MIN_KGM2``) on its hinges (as armature, so none of it moves with the rigid body: the core keeps the rigid mass),
     scaled by s <= 1 where that would leave a modal DOF less than ``MODAL_MASS_FLOOR`` of
     a modal mass. The modal DOFs carry the rest, M_r = I - s Phi_a^T diag(m_a) Phi_a, in
     coordinates p with q = T p and T^T M_r T = I (a Ritz step in the kept basis), so the
     model's kinetic energy is q'^T q' and its free-free modes are the FE modes exactly.
     A node body with real mass is what lets a damper on it act implicitly (implicitfast,
     the rigid ring) without the growing mode that 0.01 kg nodes under 2.4 kN s/m gave.
-    Returns (armature per slide in kg, T)."""
-    m_a = np.concatenate([np.full(len(a), max(p.fe.mass_kg[k], NODE_ELASTIC_MIN_KG)) for k, a in axes.items()])
+    Returns (armature per DOF in kg or kg m^2, T)."""
+    m_a = np.concatenate([_dof_inertia(p, k, a) for k, a in axes.items()])
     phi_a = node_shapes(p.kept, axes)
     carried = phi_a.T @ (m_a[:, None] * phi_a)
     top = float(np.linalg.eigvalsh(carried).max())
     scale = min(1.0, (1.0 - MODAL_MASS_FLOOR) / top) if top > 0 else 1.0
     lam, vec = np.linalg.eigh(np.eye(len(p.kept.mode_id)) - scale * carried)
     return scale * m_a, vec / np.sqrt(lam)
+
+
+def _dof_inertia(p: Plan, k: int, rows: np.ndarray) -> np.ndarray:
+    """Node k's elastic inertia along each DOF row: its FE mass on a slide (kg, at least
+    NODE_ELASTIC_MIN_KG), its FE inertia about the axis on a hinge (kg m^2, at least
+    NODE_ELASTIC_MIN_KGM2)."""
+    return np.array([max(p.fe.mass_kg[k], NODE_ELASTIC_MIN_KG) if np.any(r[:3]) else
+                     max(float(r[3:] @ p.fe.inertia_kgm2[k] @ r[3:]), NODE_ELASTIC_MIN_KGM2) for r in rows])
 
 
 # --- the builder's part ----------------------------------------------------------------
@@ -167,8 +185,8 @@ class FEPart(Part):
         p = self.plan
         return core_less(self.b.v, p.mass_kg, p.cg_m, p.inertia_kgm2, *point_masses(p))
 
-    def hosts(self) -> list:
-        return list(self.node_bodies.values())
+    def host(self, key: str, pos_m: np.ndarray):
+        return self.node_bodies[self.plan.point_node[key]]
 
     def add(self, ch) -> None:
         """Node bodies under the core (their slides come in ``finish``); sensor sites on theirs."""
@@ -217,7 +235,9 @@ class FEPart(Part):
         row = 0
         for k, rows in axes.items():
             for name, axis in zip(slide_names(p, k, rows), rows):
-                self.node_bodies[k].add_joint(name=name, type=mujoco.mjtJoint.mjJNT_SLIDE, axis=axis,
+                hinge = not np.any(axis[:3])
+                self.node_bodies[k].add_joint(name=name, axis=axis[3:] if hinge else axis[:3],
+                                              type=mujoco.mjtJoint.mjJNT_HINGE if hinge else mujoco.mjtJoint.mjJNT_SLIDE,
                                               armature=float(armature[row]))
                 t = s.add_tendon(name=name)
                 t.wrap_joint(name, 1.0)
@@ -230,15 +250,19 @@ class FEPart(Part):
                 row += 1
 
     def axes(self) -> dict[int, np.ndarray]:
-        """Slide axes (rows, body frame) of each node body, from what the built car hangs on it.
+        """The DOFs of each node body as rows (6 columns: [axis, 0] a slide, [0, axis] a hinge;
+        body frame), from what the built car hangs on it.
 
-        x, y, z for a node that carries a sensor or a part on fewer than six joint DOFs or on
-        bushing springs (strut rod, arm, bar lever: they ride on its motion; a five-link carrier
-        on three free slides and a ball does not, ``_rides_free``); for a node that only ends spatial tendons (SS links, coil-overs), the
-        span of their design directions: a tendon's length changes, to first order, only with
-        the node's motion along it, so that motion is all the node needs (one slide for one
-        link). A node nothing uses gets none (it rides on the core). Fewer slides, fewer node
-        equalities: the constraint solve is what an FE car's step costs."""
+        x, y, z slides for a node that carries a sensor, a powertrain mount, or a part on fewer
+        than six joint DOFs or on bushing springs (strut rod, arm, bar lever: they ride on its motion; a five-link
+        carrier on three free slides and a ball does not, ``_rides_free``), and x, y, z hinges
+        too where such a part hangs on it and the file's shapes turn the node: the part turns
+        with it (a bushing at an offset from its node strains with the node's rotation); for a
+        node that only ends spatial tendons (SS links, coil-overs), slides along the span of
+        their design directions: a tendon's length changes, to first order, only with the
+        node's motion along it (one slide for one link). A node nothing uses gets none (it
+        rides on the core). Fewer DOFs, fewer node equalities: the constraint solve is what an
+        FE car's step costs."""
         b, p = self.b, self.plan
         names = {body.name: k for k, body in self.node_bodies.items()}
         dirs: dict[int, list[np.ndarray]] = {k: [] for k in self.node_bodies}
@@ -252,13 +276,20 @@ class FEPart(Part):
                     d = pos[1 - i] - pos[i]
                     dirs[names[st.parent.name]].append(d / np.linalg.norm(d))
         sensors = {p.point_node[f"sensors.{s}"] for s in b.v.sensors}
+        rot = np.abs(p.kept.phi[:, :, 3:]).max(axis=(0, 2))
+        turns = rot > ROTATION_SHARE * max(float(rot.max()), 1e-300)
         out = {}
+        mounts = {k for key, k in p.point_node.items() if key.startswith("powertrain.")}
         for k in p.nodes:
-            if k in sensors or not all(_rides_free(c) for c in self.node_bodies[k].bodies):
-                out[k] = np.eye(3)
+            carries = k in mounts or not all(_rides_free(c) for c in self.node_bodies[k].bodies)
+            if carries and turns[k]:
+                out[k] = np.eye(6)
+            elif carries or k in sensors:
+                out[k] = np.eye(6)[:3]
             elif dirs[k]:
                 _, sv, vt = np.linalg.svd(np.array(dirs[k]))
-                out[k] = vt[: int(np.sum(sv > 1e-3 * sv[0]))]
+                along = vt[: int(np.sum(sv > 1e-3 * sv[0]))]
+                out[k] = np.hstack([along, np.zeros_like(along)])
         return out
 
 
@@ -308,6 +339,7 @@ class Mount:
 
 
 def slide_names(p: Plan, k: int, rows: np.ndarray) -> list[str]:
-    """``fe_node_<id>_x|y|z`` on the body axes, else ``fe_node_<id>_1|2|3`` (along tendons)."""
-    tags = AXES if rows.shape == (3, 3) and np.allclose(rows, np.eye(3)) else "123"
+    """``fe_node_<id>_x|y|z`` (slides) and ``_rx|ry|rz`` (hinges) on the body axes, else
+    ``fe_node_<id>_1|2|3`` (slides along tendons)."""
+    tags = AXES if len(rows) in (3, 6) and np.allclose(rows, np.eye(6)[: len(rows)]) else "123"
     return [f"{p.node_name(k)}_{tags[i]}" for i in range(len(rows))]

@@ -23,7 +23,7 @@ def mass_and_stiffness(model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray]:
     mujoco.mj_fullM(model, data, m)
     k = np.zeros((model.nv, model.nv))
     for j in range(model.njnt):
-        if model.jnt_type[j] != mujoco.mjtJoint.mjJNT_SLIDE:
+        if int(model.jnt_type[j]) not in (int(mujoco.mjtJoint.mjJNT_SLIDE), int(mujoco.mjtJoint.mjJNT_HINGE)):
             continue
         qa, da = model.jnt_qposadr[j], model.jnt_dofadr[j]
         cols = []
@@ -38,7 +38,7 @@ def mass_and_stiffness(model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray]:
 
 def constrained_modes(model: mujoco.MjModel, eq_tendons: list[int]) -> tuple[np.ndarray, np.ndarray]:
     """Free-free modes of a compiled model whose tendon equalities (``eq_tendons``, linear
-    in the slide DOFs) hold exactly: M, K and the constraint Jacobian G from MuJoCo (G and
+    in the slide and hinge DOFs) hold exactly: M, K and the constraint Jacobian G from MuJoCo (G and
     K by central differences of tendon lengths and passive forces), then
     T^T K T y = w^2 T^T M T y on the null space T of G. Returns (w^2, shapes in qvel space)."""
     data = mujoco.MjData(model)
@@ -48,7 +48,7 @@ def constrained_modes(model: mujoco.MjModel, eq_tendons: list[int]) -> tuple[np.
     k = np.zeros((model.nv, model.nv))
     g = np.zeros((len(eq_tendons), model.nv))
     for j in range(model.njnt):
-        if model.jnt_type[j] != mujoco.mjtJoint.mjJNT_SLIDE:
+        if int(model.jnt_type[j]) not in (int(mujoco.mjtJoint.mjJNT_SLIDE), int(mujoco.mjtJoint.mjJNT_HINGE)):
             continue
         qa, da = model.jnt_qposadr[j], model.jnt_dofadr[j]
         cols, lens = [], []

@@ -168,8 +168,8 @@ class LumpedPart(Part):
             self.coupling = self.source.coupling(self.b.v, self.b.models)
             self._modal_tendons()
 
-    def hosts(self) -> list:
-        return list(self.bodies.values())
+    def host(self, key: str, pos_m: np.ndarray):
+        return min(self.bodies.values(), key=lambda b: float(np.linalg.norm(np.asarray(b.pos, float) - pos_m)))
 
     def mount(self, axle_name: str, side: str, corner: str):
         name = f"{axle_name}_{side}_mount"

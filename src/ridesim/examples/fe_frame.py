@@ -316,17 +316,25 @@ def fe_vehicle_text(frame: Frame, modes_file: str, **flex) -> str:
     return tomli_w.dumps(doc)
 
 
-def lumped_fe_flex(doc: dict, lump_names: list[str], modes_file: str = "lumps.npz") -> dict:
+def lumped_fe_flex(doc: dict, lumps: list, modes_file: str = "lumps.npz") -> dict:
     """The ``[body.flex]`` table that brings back a lumped body exported by ``body export-npz``
-    (``lump_names`` in the export's order, node 1 the core): every body-side hardpoint of a
-    corner on its mount lump's node, each sensor on its own lump's node."""
+    (``lumps``: its lumps, with ``name`` and ``pos_mm``, in the export's order, node 1 the core):
+    every body-side hardpoint of a corner on its mount lump's node, each sensor on its own
+    lump's node, each powertrain mount on the node of the lump nearest to it (as the lumped car
+    fixes it)."""
+    import numpy as np
+
     from ridesim.vehicle import reader as vehicle
 
-    node = {name: i + 2 for i, name in enumerate(lump_names)}
+    node = {lump.name: i + 2 for i, lump in enumerate(lumps)}
     nodes = {}
     for c, axle_name, side in (("fl", "front", "left"), ("fr", "front", "right"), ("rl", "rear", "left"),
                                ("rr", "rear", "right")):
         tpl = vehicle.TEMPLATES[doc["axles"][axle_name]["suspension"]]
         nodes[c] = {h.name: node[f"{axle_name}_{side}_mount"] for h in tpl.hardpoints if h.attach == "body"}
     nodes["sensors"] = {s: node[s] for s in vehicle.SENSOR_NAMES}
+    if "powertrain" in doc:
+        pos = np.array([lump.pos_mm for lump in lumps], float)
+        nodes["powertrain"] = {m["name"]: int(np.argmin(np.linalg.norm(pos - m["position_mm"], axis=1))) + 2
+                               for m in doc["powertrain"]["mounts"]}
     return {"source": "fe", "modes_file": modes_file, "nodes": nodes}

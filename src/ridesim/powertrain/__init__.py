@@ -29,14 +29,14 @@ def read(rd: schema.Reader, doc: Any) -> Powertrain | None:
 
 def build(b, ch) -> None:
     """Builder hook (``b``: the builder, as ctx: ``v``, ``spec``, ``with_suspension`` and
-    ``body``, the body's part, whose ``hosts()`` a mount is fixed to): the core ``ch`` gives up the powertrain (the body
+    ``body``, the body's part, whose ``host(key, pos)`` a mount is fixed to): the core ``ch`` gives up the powertrain (the body
     alone too, so its modes are the car's structure's); the full car gets it on its mounts."""
     pt = getattr(b.v, "powertrain", None)
     if pt is None:
         return
     assembly.take_out(ch, pt.mass_kg, np.asarray(pt.cg_mm) * 1e-3, pt.inertia, b.v.origin)
     if b.with_suspension:
-        assembly.add(b.spec, ch, pt, MOUNTS, b.body.hosts())
+        assembly.add(b.spec, ch, pt, MOUNTS, b.body.host)
 
 
 def modes(model) -> list[dict]:

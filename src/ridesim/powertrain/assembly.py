@@ -56,9 +56,9 @@ def take_out(ch, mass: float, cg_m, inertia: np.ndarray, origin: str) -> None:
     ch.mass, ch.ipos, ch.fullinertia = m1, c1, _inertia6(i1)
 
 
-def add(spec: mujoco.MjSpec, ch, pt: Powertrain, models: Registry[MountModel], body_points) -> None:
-    """Body ``powertrain`` under the core ``ch`` and every mount; ``body_points``: the bodies a
-    mount may be fixed to (children of the core at their design position, on slides)."""
+def add(spec: mujoco.MjSpec, ch, pt: Powertrain, models: Registry[MountModel], host) -> None:
+    """Body ``powertrain`` under the core ``ch`` and every mount; ``host(key, pos_m)``: the body
+    under the core (at its design position) that the mount's body point is fixed to."""
     cg = np.asarray(pt.cg_mm, float) * 1e-3
     body = ch.add_body(name="powertrain", pos=cg)
     body.explicitinertial = True
@@ -73,26 +73,34 @@ def add(spec: mujoco.MjSpec, ch, pt: Powertrain, models: Registry[MountModel], b
     mujoco.mju_quat2Mat(rot, np.asarray(ch.quat, float))
     gravity = rot.reshape(3, 3).T @ np.asarray(spec.option.gravity, float)
     u_static = static_deflection(pt, models, gravity)
-    points = [(b, np.array(b.pos, float)) for b in body_points if any(j.type == mujoco.mjtJoint.mjJNT_SLIDE
-                                                                       for j in b.joints)]
     for mount in pt.mounts:
         p = np.asarray(mount.position_mm, float) * 1e-3
         body.add_site(name=f"mount_{mount.name}", pos=p - cg, size=[0.015] * 3, rgba=[0.9, 0.4, 0.1, 1])
-        slides = []
-        if points:
-            host = min(points, key=lambda bp: float(np.linalg.norm(bp[1] - p)))[0]
-            slides = [(j.name, np.asarray(j.axis, float)) for j in host.joints
-                      if j.type == mujoco.mjtJoint.mjJNT_SLIDE]
+        moves = host_motion(host(f"powertrain.{mount.name}", p), p)
         t = transform(pt, mount)
         static = t @ u_static
         for a in range(3):
             axis = mount.axes[:, a]
             terms = dict(zip(JOINTS, t[a]))
-            for name, s in slides:
-                terms[name] = terms.get(name, 0.0) - float(axis @ s / np.linalg.norm(s))
+            for name, d in moves:
+                terms[name] = terms.get(name, 0.0) - float(axis @ d)
             models[mount.model].add_axis(spec, ch, mount, a, terms, float(static[a]))
     nodes = [c for c in ch.bodies if c.name.startswith("mount_")]  # internal states' bodies, at the core's origin
     take_out(ch, sum(c.mass for c in nodes), np.zeros(3), sum(np.diag(c.inertia) for c in nodes), "")
+
+
+def host_motion(host, p: np.ndarray) -> list[tuple[str, np.ndarray]]:
+    """How point ``p`` (m, core frame) fixed to ``host`` moves per unit of each of the host's
+    elastic joints: (joint name, displacement in m per m or rad), to first order: a slide moves
+    it along its axis, a hinge (an FE node's rotation) by axis x (p - host origin)."""
+    out = []
+    for j in host.joints:
+        axis = np.asarray(j.axis, float) / np.linalg.norm(j.axis)
+        if j.type == mujoco.mjtJoint.mjJNT_SLIDE:
+            out.append((j.name, axis))
+        elif j.type == mujoco.mjtJoint.mjJNT_HINGE:
+            out.append((j.name, np.cross(axis, p - np.asarray(host.pos, float))))
+    return out
 
 
 def modes(model: mujoco.MjModel) -> list[dict]:
