@@ -8,6 +8,7 @@ theme:
 nav:
   - Home: index.md
   - Vehicle files: vehicle-files.md
+  - Vehicle file reference: vehicle-file.md
   - Kinematics and SDFs: kinematics.md
   - The MuJoCo model: model.md
   - FE body: fe-body.md

@@ -56,3 +56,24 @@ def test_example_script_runs(script, tmp_path):
     written = {p.name for p in tmp_path.iterdir()}
     named = set(re.findall(r"writes ([\w., ]+) there", script.read_text())[0].replace(" and ", ", ").split(", "))
     assert named <= written, (named, written)
+
+
+def test_vehicle_file_reference_is_generated_from_the_schema():
+    """docs/vehicle-file.md is what `python tools/vehicle_file_doc.py` writes from the declared keys,
+    it names every key the exporter writes, and the docs link it."""
+    from ridesim.vehicle import reader, reference
+
+    page = (ROOT / reference.PAGE).read_text()
+    assert page == reference.markdown(), "run: PYTHONPATH=src python tools/vehicle_file_doc.py"
+
+    def keys(d):
+        for k, v in d.items():
+            yield k
+            for t in (v if isinstance(v, list) and v and isinstance(v[0], dict) else [v]):
+                if isinstance(t, dict) and k not in ("tir", "nodes"):  # .tir keys: docs/tyre-files.md
+                    yield from keys(t)
+
+    exported = set(keys(reader.load().to_dict())) - {"front", "rear"} - set(reader.SENSOR_NAMES)
+    assert {k for k in exported if f"| `{k}` |" not in page} == set()
+    assert "(vehicle-file.md)" in (ROOT / "docs" / "vehicle-files.md").read_text()
+    assert "vehicle-file.md" in (ROOT / "mkdocs.yml").read_text()

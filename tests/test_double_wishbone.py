@@ -404,9 +404,9 @@ def _effective_roll_stiffness(v) -> float:
         k += r.nm_per_deg(r.wheel_n_per_mm * kt / (r.wheel_n_per_mm + kt)) * 180.0 / np.pi
         ground = ax.hardpoints["tyre_contact"]
         rc[a] = (ground[0], ground[2] + ax.corner().curves(np.zeros(1))["roll_centre_height"][0])
-    cg = v.body["cg_mm"]
+    cg = v.body.cg_mm
     rc_z = np.interp(cg[0], [rc["front"][0], rc["rear"][0]], [rc["front"][1], rc["rear"][1]])
-    return k - v.body["mass_kg"] * 9.81 * (cg[2] - rc_z) * 1e-3
+    return k - v.body.mass_kg * 9.81 * (cg[2] - rc_z) * 1e-3
 
 
 def test_roll_mode_frequency_rises_with_the_bars_as_predicted(sla):
@@ -418,7 +418,7 @@ def test_roll_mode_frequency_rises_with_the_bars_as_predicted(sla):
     # and each frequency itself, for the body's roll inertia about its CG (the unsprung
     # masses' share and the body's torsion make up the rest: measured 1.0-1.8 %)
     for v, f in ((sla, f_bar), (bare, f_bare)):
-        f_pred = np.sqrt(_effective_roll_stiffness(v) / v.body["inertia_kgm2"][0]) / (2 * np.pi)
+        f_pred = np.sqrt(_effective_roll_stiffness(v) / v.body.inertia_kgm2[0]) / (2 * np.pi)
         assert abs(f / f_pred - 1.0) < 0.03, (f, f_pred)
 
 

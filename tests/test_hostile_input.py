@@ -348,20 +348,20 @@ def _leaves(d, prefix=""):
 
 
 def test_every_number_has_a_bound_that_is_enforced(builtin):
-    """Every number of the built-in car's file, pushed past its bound (the table's, where it
+    """Every number of the built-in car's file, pushed past its bound (its field's, where it
     has one, else the reader's own, never beyond 1e9), is refused naming its key path."""
     import copy
 
     import tomli_w
 
-    from ridesim.vehicle import bounds
+    from ridesim.vehicle import reference
 
     doc = builtin.to_dict()
     leaves = list(_leaves(doc))
     assert len(leaves) > 60
     tabled = 0
     for path, _, _ in leaves:
-        b = bounds.find(path)
+        b = reference.bound(path)
         bad = [1e12, -1e12]
         if b is not None:
             tabled += 1
@@ -385,9 +385,9 @@ def _pairs(doc):
 def test_docs_state_the_bounds():
     from pathlib import Path
 
-    from ridesim.vehicle import bounds
+    from ridesim.vehicle import bounds, reference
 
     readme = (Path(__file__).parents[1] / "docs" / "bad-input.md").read_text()
-    assert bounds.markdown() in readme
+    assert reference.bounds_markdown() in readme
     lo, hi = bounds.RUN["timestep_s"]
     assert f"timestep {lo:g}..{hi:g} s" in readme and f"at most {bounds.MAX_RUN_STEPS} steps" in readme

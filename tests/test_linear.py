@@ -39,7 +39,7 @@ def _half_car(v) -> dict[str, float]:
     tyres from the vehicle file; wheel rate = rate x MR^2 (MR from the kinematics); the lower arm
     counted half unsprung (an arm pivoted on the body). Damped |s| / 2 pi of each mode (Hz)."""
     b = v.body
-    ms, iy, xcg = b["mass_kg"], b["inertia_kgm2"][1], b["cg_mm"][0] / 1e3
+    ms, iy, xcg = b.mass_kg, b.inertia_kgm2[1], b.cg_mm[0] / 1e3
     m = np.diag([ms, iy, 0.0, 0.0])
     k, c = np.zeros((4, 4)), np.zeros((4, 4))
     for i, name in enumerate(("front", "rear")):

@@ -356,7 +356,7 @@ def test_body_mass_cg_inertia_match_the_vehicle_file(body, builtin):
         inertia += m * (d @ d * np.eye(3) - np.outer(d, d))  # parallel axes
     inertia = rot.T @ inertia @ rot  # body axes
     cg = rot.T @ (com - origin) * 1e3  # mm, body frame
-    want_m, want_cg, want_i = builtin.body["mass_kg"], np.array(builtin.body["cg_mm"]), builtin.body["inertia_kgm2"]
+    want_m, want_cg, want_i = builtin.body.mass_kg, np.array(builtin.body.cg_mm), builtin.body.inertia_kgm2
     assert abs(mass / want_m - 1.0) < 0.005
     assert np.all(np.abs(cg - want_cg) <= 0.005 * np.abs(want_cg) + 0.5), (cg, want_cg)
     np.testing.assert_allclose(np.diag(inertia), want_i, rtol=0.005)
@@ -371,7 +371,7 @@ def test_full_model_mass_and_sensor_sites(vm, builtin):
     m = vm.model
     data = vm.settled_data()
     unsprung = sum(statics.unsprung_kg(builtin, AXLE[c]) for c in SIDE)
-    total = builtin.body["mass_kg"] + unsprung
+    total = builtin.body.mass_kg + unsprung
     assert abs(m.body_subtreemass[m.body("chassis").id] / total - 1.0) < 0.005
     # the five sensor sites sit on lumped masses, at the vehicle file's positions (body frame)
     ch = m.body("chassis").id

@@ -334,8 +334,8 @@ def test_points_become_tasks_with_the_right_vehicle_run_and_reference(builtin):
     (t,) = st.tasks()
     assert t.run is None and t.kinematics == ("rear",)  # kinematic outputs only: no ride run
     v = vehicle.parse(t.vehicle_toml)
-    assert v.body["flex"]["damping_ratio"] == 0.05 and v.axle("front").tyre.stiffness_n_per_mm == 180
-    assert v.body["cg_mm"][0] == 2850
+    assert v.body.flex["damping_ratio"] == 0.05 and v.axle("front").tyre.stiffness_n_per_mm == 180
+    assert v.body.cg_mm[0] == 2850
     dp3 = axle_dps(builtin.axle("rear"))[2]
     assert v.axle("rear").hardpoints[dp3.hardpoint][dp3.coord] == builtin.axle("rear").hardpoints[dp3.hardpoint][2] + 1.5
     res = sweep.run_task(t)

@@ -11,8 +11,9 @@ from __future__ import annotations
 
 import difflib
 import math
+import re
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from ridesim import inputs
@@ -42,7 +43,9 @@ class Field:
     triangle inequality), choice (one of ``choices``), string, path (a file name relative to
     the vehicle file), flag (true/false), integers / numbers (a non-empty list), table (one
     ``section``), tables (a list of ``section`` tables, ``[[...]]``) or any (the owner checks it).
-    ``lo``/``hi``: the inclusive bounds of each number (``strict_lo``: lo itself excluded).
+    ``lo``/``hi``: the inclusive bounds of each number (``strict_lo``: lo itself excluded);
+    ``why``: the reason for them (docs/bad-input.md's table). ``expect``: what a value must be
+    where the kind alone does not say it (an ``any`` field its owner checks).
     """
 
     key: str
@@ -56,6 +59,8 @@ class Field:
     n: int = 3
     strict_lo: bool = False
     section: "Section | None" = None
+    why: str = ""
+    expect: str = ""
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
@@ -69,8 +74,10 @@ class Field:
 
     def expected(self) -> str:
         """What a value must be, as an error's 'expected' and the reference page's 'type'."""
-        rng = _range(self)
-        unit = "" if self.unit == "-" else f" {self.unit}"
+        if self.expect:
+            return self.expect
+        rng = _range(self.lo, self.hi, self.strict_lo)
+        unit = _unit(self.unit)
         return {
             "number": f"a number{rng}{unit}",
             "integer": f"an integer{rng}",
@@ -82,20 +89,27 @@ class Field:
             "flag": "true or false",
             "integers": f"a non-empty list of integers{rng}",
             "numbers": f"a non-empty list of numbers{rng}{unit}",
-            "table": f"a [{self.key}] table",
-            "tables": f"a list of [[{self.key}]] tables",
+            "table": f"a [{self.section.path if self.section else ''}] table",
+            "tables": f"a list of [[{self.section.path if self.section else ''}]] tables",
             "any": self.doc,
         }[self.kind]
 
 
-def _range(f: Field) -> str:
-    if f.lo is not None and f.hi is not None:
-        return f" in {f.lo:g}..{f.hi:g}" + (f" (> {f.lo:g})" if f.strict_lo else "")
-    if f.lo is not None:
-        return f" {'>' if f.strict_lo else '>='} {f.lo:g}"
-    if f.hi is not None:
-        return f" <= {f.hi:g}"
-    return ""
+    def missing(self) -> str:
+        """What a missing key's error expects: the field's doc and its kind."""
+        return f"{self.doc} ({self.expected()})" if self.kind != "any" or self.expect else self.doc
+
+
+def _range(lo: float | None, hi: float | None, strict_lo: bool = False) -> str:
+    """' >= LO and <= HI' (or one side, or nothing): a range as errors and the docs write it."""
+    sides = ([f"{'>' if strict_lo else '>='} {lo:g}"] if lo is not None else []) + \
+        ([f"<= {hi:g}"] if hi is not None else [])
+    text = " and ".join(sides)
+    return f" {text}" if text else ""
+
+
+def _unit(unit: str) -> str:
+    return "" if unit in ("-", "") else f" {unit}"
 
 
 @dataclass(frozen=True)
@@ -112,6 +126,10 @@ class Section:
     def field(self, key: str) -> Field:
         return next(f for f in self.fields if f.key == key)
 
+    def replace(self, key: str, **changes: Any) -> "Section":
+        """This section with field ``key`` changed (e.g. its choices, known only per template)."""
+        return replace(self, fields=tuple(replace(f, **changes) if f.key == key else f for f in self.fields))
+
     @property
     def keys(self) -> tuple[str, ...]:
         return tuple(f.key for f in self.fields)
@@ -125,25 +143,63 @@ class Section:
             rd.table(d, path, (), tuple(d) if isinstance(d, dict) else ())
             return {k: rd.value(self.fields[0], d, k, path) for k in d}
         rd.table(d, path, tuple(f.key for f in self.fields if f.required),
-                 tuple(f.key for f in self.fields if not f.required))
+                 tuple(f.key for f in self.fields if not f.required),
+                 describe=lambda key, _: self.field(key).missing())
         out: dict[str, Any] = {}
         for f in self.fields:
             if f.key in d:
                 out[f.key] = rd.value(f, d, f.key, path)
             elif f.default is not OPTIONAL:
                 out[f.key] = f.default
+                rd.defaulted.append((join(path, f.key), f.default))
         return out
 
-    def markdown(self, level: int = 3) -> str:
-        """The section's reference table (key, type and range, default, doc)."""
-        rows = [f"{'#' * level} `[{self.path}]`", "", self.doc, "",
+    def dump(self, values: dict[str, Any]) -> dict[str, Any]:
+        """The table as the exporter writes it, the reverse of :meth:`read`: ``values`` (key ->
+        value as read) in the fields' order, None left out, tuples as lists, a table field's
+        value written by its section."""
+        if self.open_keys:
+            return {k: _dump(self.fields[0], v) for k, v in values.items()}
+        unknown = sorted(set(values) - set(self.keys))
+        if unknown:
+            raise ValueError(f"[{self.path}] has no field {', '.join(unknown)}")
+        return {f.key: _dump(f, values[f.key]) for f in self.fields if values.get(f.key) is not None}
+
+    def markdown(self, level: int = 3, title: str | None = None) -> str:
+        """The section's reference table (key, type and range, unit, default, doc and the
+        bounds' reason) under the heading ``title`` (default: its key path)."""
+        rows = [f"{'#' * level} {title or f'`[{self.path}]`'}", "", _cell(self.doc), "",
                 "| key | type | unit | default | what it is |", "|---|---|---|---|---|"]
         for f in self.fields:
             default = ("required" if f.required else "optional" if f.default is OPTIONAL
                        else f"`{_toml(f.default)}`")
-            kind = f"[{f.section.path}]" if f.kind in ("table", "tables") else f.expected().replace("|", "\\|")
-            rows.append(f"| `{f.key}` | {kind} | {f.unit} | {default} | {f.doc} |")
+            kind = {"table": f"`[{f.section.path}]`" if f.section else "", "tables": f"`[[{f.section.path}]]`"
+                    if f.section else ""}.get(f.kind) or _cell(f.expected())
+            doc = _cell(f.doc + (f" (bounds: {f.why})" if f.why and f.why != f.doc else ""))
+            rows.append(f"| `{f.key}` | {kind} | {f.unit} | {default} | {doc} |")
         return "\n".join(rows)
+
+
+def _dump(f: Field, v: Any) -> Any:
+    if f.kind == "table":
+        return f.section.dump(v)
+    if f.kind == "tables":
+        return [f.section.dump(t) for t in v]
+    return plain(v)
+
+
+def plain(v: Any) -> Any:
+    """TOML-ready data: tuples as lists, lists and dicts walked."""
+    if isinstance(v, (tuple, list)):
+        return [plain(x) for x in v]
+    if isinstance(v, dict):
+        return {k: plain(x) for k, x in v.items()}
+    return v
+
+
+def _cell(text: str) -> str:
+    """Text for a Markdown table cell (no column break, no HTML tag from ``<axle>``)."""
+    return re.sub(r"<(?=[A-Za-z/])", "&lt;", text.replace("|", "\\|"))
 
 
 def _toml(v: Any) -> str:
@@ -161,7 +217,8 @@ def _toml(v: Any) -> str:
 class Reader:
     """Walks a parsed TOML document and raises ``error`` (a UserError) naming the file and key
     path. ``base_dir``: where relative file names are found. ``bound``: key path -> (lo, hi,
-    unit) or None, for numbers read without bounds of their own."""
+    unit) or None, for numbers read without bounds of their own. ``defaulted``: (key path,
+    default) of each key a section filled in."""
 
     def __init__(self, origin: str, base_dir=None, error: type[UserError] = UserError,
                  bound: Callable[[str], tuple[float, float, str] | None] | None = None):
@@ -169,6 +226,7 @@ class Reader:
         self.base_dir = base_dir
         self.error = error
         self.bound = bound or (lambda path: None)
+        self.defaulted: list[tuple[str, Any]] = []
 
     def fail(self, path: str, found: Any, expected: str) -> UserError:
         return self.error(f"{self.origin}: {path}: found {inputs.shorten(found)}, expected {expected}")
@@ -196,7 +254,7 @@ class Reader:
         p = join(path, key)
         v = d[key]
         if f.kind == "number":
-            return self.number(d, key, path, f.lo, f.hi, f.strict_lo)
+            return self.number(d, key, path, f.lo, f.hi, f.strict_lo, f.unit)
         if f.kind == "integer":
             if isinstance(v, bool) or not isinstance(v, int) or not _within(f, v):
                 raise self.fail(p, v, f.expected())
@@ -231,9 +289,9 @@ class Reader:
         return v
 
     def number(self, d: dict, key: str, path: str, lo: float | None = None, hi: float | None = None,
-               strict_lo: bool = False) -> float:
+               strict_lo: bool = False, unit: str = "-") -> float:
         """A finite number within ``lo``/``hi`` (else the ``bound`` of its key path, else
-        +-MAX_MAGNITUDE)."""
+        +-MAX_MAGNITUDE); ``unit`` for the error."""
         v = d[key]
         p = join(path, key)
         if isinstance(v, bool) or not isinstance(v, (int, float)):
@@ -243,14 +301,9 @@ class Reader:
             raise self.fail(p, v, "a finite number")
         b = self.bound(p) if lo is None and hi is None else None
         if b is not None:
-            blo, bhi, unit = b
-            if not blo <= v <= bhi:
-                raise self.fail(p, v, f"a number >= {blo:g} and <= {bhi:g}{'' if unit == '-' else ' ' + unit}")
-            return v
-        if lo is not None and (v <= lo if strict_lo else v < lo):
-            raise self.fail(p, v, f"a number {'>' if strict_lo else '>='} {lo:g}")
-        if hi is not None and v > hi:
-            raise self.fail(p, v, f"a number <= {hi:g}")
+            lo, hi, unit = b
+        if (lo is not None and (v <= lo if strict_lo else v < lo)) or (hi is not None and v > hi):
+            raise self.fail(p, v, f"a number{_range(lo, hi, strict_lo)}{_unit(unit)}")
         if abs(v) > MAX_MAGNITUDE:
             raise self.fail(p, v, f"a number of magnitude <= {MAX_MAGNITUDE:g}")
         return v
@@ -273,7 +326,7 @@ class Reader:
             if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(float(x)):
                 raise self.fail(p, v, f"a list of {n} finite numbers")
             if b is not None and not b[0] <= x <= b[1]:
-                raise self.fail(p, v, f"values in {b[0]:g}..{b[1]:g} {b[2]}".rstrip())
+                raise self.fail(p, v, f"values in {b[0]:g}..{b[1]:g}{_unit(b[2])}")
             if positive and x <= 0:
                 raise self.fail(p, v, f"{n} positive numbers")
             if b is None and abs(x) > (1e5 if limit is None else limit):

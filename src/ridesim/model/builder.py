@@ -28,7 +28,7 @@ Layout of the generated model (names fixed by the output contract of docs/conven
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 
 import mujoco
 import numpy as np
@@ -92,7 +92,7 @@ def body_rigid(vehicle: Vehicle) -> tuple[float, np.ndarray, np.ndarray]:
         p = fe_modal.plan(vehicle)
         return p.mass_kg, to_mm(p.cg_m), p.inertia_kgm2
     b = vehicle.body
-    return b["mass_kg"], np.asarray(b["cg_mm"], float), np.diag(b["inertia_kgm2"])
+    return b.mass_kg, np.asarray(b.cg_mm, float), np.diag(b.inertia_kgm2)
 
 
 def _core_inertial(vehicle: Vehicle, lumps: list[flexbody.Lump]):
@@ -103,7 +103,7 @@ def _core_inertial(vehicle: Vehicle, lumps: list[flexbody.Lump]):
     m_s, p_s = seat.point_masses(vehicle)
     m_l = np.concatenate([[l.mass_kg for l in lumps], m_s])
     p_l = np.vstack([[si(l.pos_mm) for l in lumps], p_s])
-    return _core_less(vehicle, b["mass_kg"], si(b["cg_mm"]), np.diag(b["inertia_kgm2"]), m_l, p_l)
+    return _core_less(vehicle, b.mass_kg, si(b.cg_mm), np.diag(b.inertia_kgm2), m_l, p_l)
 
 
 def _core_less(vehicle: Vehicle, m_tot: float, cg: np.ndarray, i_tot: np.ndarray, m_l: np.ndarray,
@@ -182,7 +182,7 @@ class _Builder:
         ch.explicitinertial = True
         ch.mass, ch.ipos = m0, c0
         ch.fullinertia = [i0[0, 0], i0[1, 1], i0[2, 2], i0[0, 1], i0[0, 2], i0[1, 2]]
-        ch.add_site(name="chassis_cg", pos=si(self.v.body["cg_mm"]), size=[0.02] * 3)
+        ch.add_site(name="chassis_cg", pos=si(self.v.body.cg_mm), size=[0.02] * 3)
         self._body_shell(ch)
         self._cameras(ch)
         if self.fe is None:
@@ -249,7 +249,7 @@ class _Builder:
                     rgba=[0.75, 0.12, 0.10, 0.2], contype=0, conaffinity=0, group=1)
 
     def _cameras(self, ch):
-        cg = si(self.v.body["cg_mm"])
+        cg = si(self.v.body.cg_mm)
         for name, (eye, target) in (("side", SIDE_CAMERA), ("three_quarter", THREE_QUARTER_CAMERA)):
             eye, target = cg + np.array(eye), cg + np.array(target)
             fwd = (target - eye) / np.linalg.norm(target - eye)
@@ -686,7 +686,7 @@ def modal_coupling(vehicle: Vehicle) -> flexbody.ModalCoupling:
     Cached per process on what the body model depends on (body data, sensors, wheel
     centres, the seats' masses its core gives up), so DP perturbations of a study share one coupling.
     """
-    key = json.dumps([vehicle.body, vehicle.sensors,
+    key = json.dumps([asdict(vehicle.body), vehicle.sensors,
                       [vehicle.axle(a).hardpoints["wheel_centre"] for a in ("front", "rear")],
                       {p: s.mass_kg for p, s in vehicle.seats.items()}], sort_keys=True)
     if key not in _COUPLINGS:
@@ -701,8 +701,8 @@ def _tune_coupling(vehicle: Vehicle) -> flexbody.ModalCoupling:
     mujoco.mj_forward(model, data)
     m_full = np.zeros((model.nv, model.nv))
     mujoco.mj_fullM(model, data, m_full)
-    col = 0 if vehicle.body["flex"]["target"] == "test" else 1
+    col = 0 if vehicle.body.flex["target"] == "test" else 1
     target = np.array([row[2 + col] for row in flexbody.TABLE14])
     front, rear = vehicle.axle("front"), vehicle.axle("rear")
     shapes = flexbody.intended_shapes(b.lumps, front.hardpoints["wheel_centre"][0], rear.hardpoints["wheel_centre"][0])
-    return flexbody.design(m_full, shapes, target, vehicle.body["flex"]["damping_ratio"])
+    return flexbody.design(m_full, shapes, target, vehicle.body.flex["damping_ratio"])

@@ -331,21 +331,21 @@ def rigid_properties(fe: FEModes) -> tuple[float, np.ndarray, np.ndarray]:
     return total, cg, inertia
 
 
-def check_against_body(fe: FEModes, body: dict, origin: str) -> None:
+def check_against_body(fe: FEModes, body, origin: str) -> None:
     """The vehicle file's [body] must describe the same body as the FE masses (stated tolerances)."""
     m, cg, inertia = rigid_properties(fe)
     cg_mm = cg * 1e3
-    if abs(m / body["mass_kg"] - 1) > MASS_TOL:
-        raise FEError(f"{origin}: body.mass_kg: found {body['mass_kg']:g} kg, but the FE masses of {fe.source} "
+    if abs(m / body.mass_kg - 1) > MASS_TOL:
+        raise FEError(f"{origin}: body.mass_kg: found {body.mass_kg:g} kg, but the FE masses of {fe.source} "
                       f"total {m:.1f} kg; expected them to agree within {100 * MASS_TOL:g} %")
-    dist = float(np.linalg.norm(cg_mm - np.array(body["cg_mm"])))
+    dist = float(np.linalg.norm(cg_mm - np.array(body.cg_mm)))
     if dist > CG_TOL_MM:
-        raise FEError(f"{origin}: body.cg_mm: found {list(body['cg_mm'])}, but the FE body's CG is "
+        raise FEError(f"{origin}: body.cg_mm: found {list(body.cg_mm)}, but the FE body's CG is "
                       f"{[round(float(c), 1) for c in cg_mm]} mm ({dist:.0f} mm away); expected within {CG_TOL_MM:g} mm")
     diag = np.diag(inertia)
-    rel = np.abs(diag / np.array(body["inertia_kgm2"]) - 1)
+    rel = np.abs(diag / np.array(body.inertia_kgm2) - 1)
     if rel.max() > INERTIA_TOL:
-        raise FEError(f"{origin}: body.inertia_kgm2: found {list(body['inertia_kgm2'])}, but the FE body gives "
+        raise FEError(f"{origin}: body.inertia_kgm2: found {list(body.inertia_kgm2)}, but the FE body gives "
                       f"{[round(float(v), 1) for v in diag]} kg m^2 about its CG; expected within "
                       f"{100 * INERTIA_TOL:g} %")
 

@@ -30,7 +30,7 @@ w dt < 2 for stability (``MAX_MODE_HZ_TIMES_DT``).
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 
 import mujoco
 import numpy as np
@@ -52,7 +52,7 @@ JOINT_DOFS = {mujoco.mjtJoint.mjJNT_SLIDE: 1, mujoco.mjtJoint.mjJNT_HINGE: 1, mu
 
 
 def is_fe(vehicle: Vehicle) -> bool:
-    return vehicle.body["flex"].get("source", "lumps") == "fe"
+    return vehicle.body.flex.get("source", "lumps") == "fe"
 
 
 @dataclass(frozen=True)
@@ -95,7 +95,7 @@ def plan(vehicle: Vehicle, timestep_s: float | None = None) -> Plan:
         from ridesim.model import builder  # (builder imports this module)
 
         timestep_s = builder.timestep(vehicle)
-    key = json.dumps([vehicle.body, {a: vehicle.axle(a).hardpoints for a in ("front", "rear")},
+    key = json.dumps([asdict(vehicle.body), {a: vehicle.axle(a).hardpoints for a in ("front", "rear")},
                       vehicle.sensors, vehicle.origin, timestep_s], sort_keys=True, default=str)
     return _plan(key, vehicle, timestep_s)
 
@@ -110,7 +110,7 @@ def _plan(key: str, vehicle: Vehicle, timestep_s: float) -> Plan:
 
 
 def _make_plan(vehicle: Vehicle, timestep_s: float) -> Plan:
-    flex, origin = vehicle.body["flex"], vehicle.origin
+    flex, origin = vehicle.body.flex, vehicle.origin
     fe = fe_body.read(flex)
     kept = fe_body.select(fe, flex, origin)
     fe_body.check_normalisation(fe, kept)

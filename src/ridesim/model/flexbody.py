@@ -53,7 +53,7 @@ def layout(vehicle) -> list[Lump]:
     inboard of and above each wheel centre (the body-side hardpoints are sites on them);
     the five sensor lumps at the sensor positions; the rear-left seat mirrors the VIP seat.
     """
-    listed = vehicle.body["flex"].get("lumps")
+    listed = vehicle.body.flex.get("lumps")
     if listed is not None:
         return [Lump(l["name"], l["pos_mm"] if "pos_mm" in l else vehicle.sensors[l["name"]], l["mass_kg"])
                 for l in listed]

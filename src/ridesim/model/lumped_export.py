@@ -24,7 +24,7 @@ def arrays(vehicle: Vehicle) -> dict[str, np.ndarray]:
 
     if fe_modal.is_fe(vehicle):
         raise UserError(f"{vehicle.origin}: body.flex.source: found 'fe', expected a lumped body to export (this "
-                        f"body already is a file: {vehicle.body['flex']['modes_file']})")
+                        f"body already is a file: {vehicle.body.flex['modes_file']})")
     model, b = modal.body_model(vehicle)
     m, k = modal.mass_and_stiffness(model)
     w2, vecs = scipy.linalg.eigh(k, m)  # vecs^T M vecs = I
@@ -45,7 +45,7 @@ def arrays(vehicle: Vehicle) -> dict[str, np.ndarray]:
         inertia[i] = r_i @ np.diag(model.body_inertia[bid]) @ r_i.T
     xyz = np.array([rot.T @ (data.xipos[bid] - data.xpos[core]) for bid in bodies])
     freq = np.sqrt(np.clip(w2, 0.0, None)) / (2 * np.pi)
-    zeta = np.where(freq < 1.0, 0.0, vehicle.body["flex"]["damping_ratio"])
+    zeta = np.where(freq < 1.0, 0.0, vehicle.body.flex["damping_ratio"])
     return {"node_id": np.arange(1, n + 1, dtype=np.int64), "xyz_mm": to_mm(xyz),
             "mass_kg": model.body_mass[bodies].copy(), "inertia_kgm2": inertia[:, [0, 1, 2], [0, 1, 2]].copy(),
             "inertia_products_kgm2": np.stack([inertia[:, 0, 1], inertia[:, 0, 2], inertia[:, 1, 2]], axis=1),

@@ -196,8 +196,8 @@ def user_shell(vehicle) -> tuple[np.ndarray, np.ndarray]:
     """The vehicle file's ``[body.visual] mesh`` (vehicle frame, its ``units``): (vertices m, faces),
     after checks (VisualError, naming the key): it is a file that reads as triangles with finite
     vertices, and its length in X is 0.5..2 times the car's (wheelbase and overhangs: the units)."""
-    visual = vehicle.body["visual"]
-    path, units = Path(visual["mesh"]), visual.get("units", "mm")
+    visual = vehicle.body.visual
+    path, units = Path(visual.mesh), visual.units
     key = f"{vehicle.origin}: body.visual.mesh"
     if not path.is_file():
         raise VisualError(f"{key}: no file {str(path)!r} (or not a regular file); expected an STL, OBJ, glTF/GLB "
@@ -239,7 +239,7 @@ def _read_mesh(path: str, mtime_ns: int, size: int, key: str) -> tuple[np.ndarra
 
 def check(vehicle) -> None:
     """Refuse a vehicle whose visual parts cannot be drawn (its mesh), before any run."""
-    if "visual" in vehicle.body:
+    if vehicle.body.visual is not None:
         user_shell(vehicle)
 
 
@@ -328,7 +328,7 @@ def dress(spec, vehicle, road=None, u_range: tuple[float, float] = (-6.0, 40.0))
         if g is not None:
             g.group = HIDDEN_GROUP
     shape = car_shape(vehicle, _body_points_mm(spec))
-    if "visual" in vehicle.body:
+    if vehicle.body.visual is not None:
         parts = {"shell_body": user_shell(vehicle)}
     else:
         parts = shell_parts(shape)
@@ -336,7 +336,7 @@ def dress(spec, vehicle, road=None, u_range: tuple[float, float] = (-6.0, 40.0))
         _mesh(spec, name, v, f)
         rgba = {"shell_glass": GLASS_RGBA}.get(name, PAINT_RGBA)
         _geom(ch, name=name, type=mujoco.mjtGeom.mjGEOM_MESH, meshname=name, rgba=rgba)
-    if "visual" not in vehicle.body:
+    if vehicle.body.visual is None:
         _lamps(ch, shape, parts["shell_glass"][0])
     _seats_and_sensors(spec, vehicle)
     _tyres(spec, vehicle)
@@ -362,7 +362,7 @@ def _closer_three_quarter(spec, vehicle) -> None:
     if cam is None:
         return
     eye, target = (np.asarray(p, float) for p in THREE_QUARTER_CAMERA)
-    cam.pos = si(vehicle.body["cg_mm"]) + target + THREE_QUARTER_ZOOM * (eye - target)
+    cam.pos = si(vehicle.body.cg_mm) + target + THREE_QUARTER_ZOOM * (eye - target)
 
 
 def _lamps(ch, shape: CarShape, glass: np.ndarray) -> None:

@@ -40,7 +40,7 @@ def check(v: Vehicle, ride_test: bool = True) -> CheckReport:
     steps = []
     vehicle_model.check(v)
     steps.append("model")
-    if "visual" in v.body:
+    if v.body.visual is not None:
         from ridesim.model import visuals
 
         visuals.check(v)  # as `ridesim render` reads it

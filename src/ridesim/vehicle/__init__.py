@@ -1,1 +1,1 @@
-"""The vehicle file (TOML) read into a validated, immutable Vehicle (vehicle); run bounds (bounds), tyre property files (tir), force elements (force_elements), the rigid-ring tyre parameters (rigid_ring), roll rates at design (roll)."""
+"""The vehicle file (TOML) read into a validated, immutable Vehicle (reader) through its declared keys (fields; every key on docs/vehicle-file.md: reference); run bounds (bounds), tyre property files (tir), force elements (force_elements), the rigid-ring tyre parameters (rigid_ring), roll rates at design (roll)."""

@@ -20,6 +20,7 @@ Conventions (all on the spring/damper line of the template's ``spring_points``):
 - ``bushings.<joint>``: linear stiffness and damping of a body-side joint (see ``JOINTS``);
   absent = rigid.
 Beyond its last points a table continues along its end segments (linear extrapolation).
+Their tables' keys are declared here (DAMPER, BUMP_STOP, REBOUND_STOP, BUSHING, :func:`bushings`).
 """
 from __future__ import annotations
 
@@ -29,9 +30,12 @@ from typing import Any
 
 import numpy as np
 
+from ridesim.schema import OPTIONAL, Field, Section
+
 MAX_VELOCITY_M_PER_S = 20.0  # a damper table beyond this is in the wrong unit (mm/s?)
 MAX_FORCE_N = 1e6
-MAX_BUSH_N_PER_MM = 1e6
+MAX_BUSH_N_PER_MM = 1e6  # also the most damping (N s/m) per axis
+MAX_STOP_MM = 500.0  # a stop's clearance and penetration
 SLOPE_TOL = 1e-9  # relative change of slope below which a table point is not a knee
 
 # body-side joints that may take a bushing, per suspension template; "link": an SS link
@@ -98,14 +102,15 @@ class Bushing:
         return k_u, float(np.sum(u * u * c))
 
     def to_dict(self) -> dict[str, Any]:
-        out: dict[str, Any] = {"translational_n_per_mm": list(self.translational_n_per_mm)}
-        if any(self.translational_damping_ns_per_m):
-            out["translational_damping_ns_per_m"] = list(self.translational_damping_ns_per_m)
-        if self.rotational_nm_per_deg is not None:
-            out["rotational_nm_per_deg"] = self.rotational_nm_per_deg
-            if self.rotational_damping_nms_per_deg:
-                out["rotational_damping_nms_per_deg"] = self.rotational_damping_nms_per_deg
-        return out
+        """The [bushings.<joint>] table as the exporter writes it (zero damping left out)."""
+        rot = self.rotational_nm_per_deg
+        return BUSHING.dump({
+            "translational_n_per_mm": self.translational_n_per_mm,
+            "translational_damping_ns_per_m": self.translational_damping_ns_per_m
+            if any(self.translational_damping_ns_per_m) else None,
+            "rotational_nm_per_deg": rot,
+            "rotational_damping_nms_per_deg": self.rotational_damping_nms_per_deg or None if rot is not None else None,
+        })
 
 
 @dataclass(frozen=True)
@@ -212,6 +217,54 @@ def with_wheel_rate(axle, curves: dict[str, np.ndarray]) -> dict[str, np.ndarray
     return out
 
 
+# --- the vehicle file's tables ----------------------------------------------------------
+DAMPER = Section("axles.<axle>.damper", "A damper force curve on the spring line, instead of the spring's linear "
+                 "damping_ns_per_m (which then is its flatter slope at zero velocity).", (
+                     Field("force_table_n", "any", "force against the damper's extension velocity (bump < 0, "
+                           "rebound > 0), rebound force positive",
+                           expect="[[velocity_m_per_s, force_n], ...]: velocities increasing over bump and rebound, "
+                           "forces non-decreasing through [0, 0]"),
+                 ))
+
+
+def _stop(side: str, at: str) -> Section:
+    return Section(f"axles.<axle>.{side}_stop", f"A {side} stop on the damper line: it touches at {at} and pushes "
+                   "with its own force curve.", (
+                       Field("clearance_mm", "number", f"wheel stroke at which it touches ({at})", "mm", 0.0,
+                             MAX_STOP_MM, strict_lo=True, why="inside the axle's travel (the targets' travel_mm)"),
+                       Field("force_table_n", "any", "the stop's deflection along the damper line against its force",
+                             expect="[[penetration_mm, force_n], ...] from [0, 0], both increasing"),
+                   ))
+
+
+BUMP_STOP = _stop("bump", "+clearance_mm")
+REBOUND_STOP = _stop("rebound", "-clearance_mm")
+
+_AXES = "a number (the same on X, Y, Z) or [x, y, z] (vehicle axes)"
+BUSHING = Section("axles.<axle>.bushings.<joint>", "A linear bushing of a body-side joint: per vehicle axis, and "
+                  "at an arm's pivot also conical (about the axis normal to the bush axis and the arm).", (
+                      Field("translational_n_per_mm", "any", "stiffness", "N/mm", 0.0, MAX_BUSH_N_PER_MM,
+                            strict_lo=True, why="a rigid joint: leave the bushing out",
+                            expect=f"{_AXES}, stiffness > 0 and <= {MAX_BUSH_N_PER_MM:g} each"),
+                      Field("translational_damping_ns_per_m", "any", "damping", "N s/m", 0.0, MAX_BUSH_N_PER_MM,
+                            default=0.0, why="per vehicle axis", expect=f"{_AXES}, damping >= 0 and <= {MAX_BUSH_N_PER_MM:g} each"),
+                      Field("rotational_nm_per_deg", "number", "conical stiffness (an arm's pivot only)", "N m/deg",
+                            0.0, 1e7, strict_lo=True, default=OPTIONAL),
+                      Field("rotational_damping_nms_per_deg", "number", "conical damping (with "
+                            "rotational_nm_per_deg)", "N m s/deg", 0.0, 1e6, default=OPTIONAL),
+                  ))
+_TRANSLATIONAL = Section(BUSHING.path, BUSHING.doc, BUSHING.fields[:2])  # a link's or a strut mount's
+_JOINT_DOC = {"arm": "an arm's pivot (both bushes together)", "mount": "the strut top mount (its bearing free)",
+              "link": "an SS link's body end (only the stiffness along the link acts)"}
+
+
+def bushings(template: str) -> Section:
+    """[bushings] of suspension type ``template``: a table per body-side joint, each optional."""
+    return Section("axles.<axle>.bushings", "Bushings of the body-side joints (a joint left out is rigid).", tuple(
+        Field(name, "table", _JOINT_DOC[kind], default=OPTIONAL, section=BUSHING if kind == "arm" else _TRANSLATIONAL)
+        for name, kind in JOINTS[template].items()))
+
+
 # --- reading the vehicle file ---------------------------------------------------------
 def read_table(rd, d: dict, key: str, path: str, units: tuple[str, str], x_limit: float,
                increasing_y: bool | None, strict_y: bool = True) -> Table:
@@ -244,8 +297,8 @@ def read_table(rd, d: dict, key: str, path: str, units: tuple[str, str], x_limit
     return Table(tuple(xs), tuple(ys))
 
 
-def read_damper(rd, d: Any, path: str) -> Table:
-    rd.table(d, path, ("force_table_n",))
+def read_damper(rd, d: dict, path: str) -> Table:
+    """The [damper] table as DAMPER read it -> its force curve."""
     t = read_table(rd, d, "force_table_n", path, ("velocity_m_per_s", "force_n"), MAX_VELOCITY_M_PER_S,
                    increasing_y=True, strict_y=False)
     p = f"{path}.force_table_n"
@@ -259,63 +312,55 @@ def read_damper(rd, d: Any, path: str) -> Table:
     return t
 
 
-def read_stop(rd, d: Any, path: str, travel_mm: tuple[float, ...], bump: bool) -> Stop:
-    rd.table(d, path, ("clearance_mm", "force_table_n"))
-    clearance = rd.number(d, "clearance_mm", path, lo=0.0, strict_lo=True)
+def read_stop(rd, d: dict, path: str, travel_mm: tuple[float, ...], bump: bool) -> Stop:
+    """A [bump_stop] or [rebound_stop] table as BUMP_STOP / REBOUND_STOP read it -> the stop,
+    whose clearance lies inside the axle's travel (``travel_mm``)."""
+    clearance = d["clearance_mm"]
     limit = travel_mm[-1] if bump else -travel_mm[0]
     if clearance >= limit:
         side = "bump" if bump else "rebound"
         raise rd.fail(f"{path}.clearance_mm", clearance, f"a clearance inside the axle's {side} travel "
                       f"(< {limit:g} mm, the targets' travel_mm)")
-    t = read_table(rd, d, "force_table_n", path, ("penetration_mm", "force_n"), 500.0, increasing_y=True)
+    t = read_table(rd, d, "force_table_n", path, ("penetration_mm", "force_n"), MAX_STOP_MM, increasing_y=True)
     if t.x[0] != 0.0 or t.y[0] != 0.0:
         raise rd.fail(f"{path}.force_table_n", t.rows()[0], "a first row [0, 0] (no force at first touch)")
     return Stop(clearance, t)
 
 
 def read_bushings(rd, d: Any, path: str, template: str) -> dict[str, Bushing]:
+    """[bushings] of an axle of suspension type ``template`` -> joint -> bushing."""
     joints = JOINTS[template]
-    rd.table(d, path, (), tuple(joints))
-    out = {}
-    for name, v in d.items():
-        p = f"{path}.{name}"
-        kind = joints[name]
-        optional = ("translational_damping_ns_per_m",)
-        if kind == "arm":
-            optional += ("rotational_nm_per_deg", "rotational_damping_nms_per_deg")
-        elif isinstance(v, dict) and ("rotational_nm_per_deg" in v or "rotational_damping_nms_per_deg" in v):
-            what = "the strut top mount's bearing" if kind == "mount" else "a ball-jointed link"
-            raise rd.fail(f"{p}.rotational_nm_per_deg", v.get("rotational_nm_per_deg"),
+    for name, v in (d.items() if isinstance(d, dict) else ()):
+        if joints.get(name, "arm") != "arm" and isinstance(v, dict) and (
+                "rotational_nm_per_deg" in v or "rotational_damping_nms_per_deg" in v):
+            what = "the strut top mount's bearing" if joints[name] == "mount" else "a ball-jointed link"
+            raise rd.fail(f"{path}.{name}.rotational_nm_per_deg", v.get("rotational_nm_per_deg"),
                           f"no rotational stiffness here ({what} carries no moment); expected translational "
                           "stiffness only")
-        rd.table(v, p, ("translational_n_per_mm",), optional)
-        k = _axes(rd, v, "translational_n_per_mm", p, positive=True)
-        c = _axes(rd, v, "translational_damping_ns_per_m", p, positive=False) if optional[0] in v else (0.0,) * 3
-        rot = rot_c = None
-        if "rotational_nm_per_deg" in v:
-            rot = rd.number(v, "rotational_nm_per_deg", p, lo=0.0, hi=1e7, strict_lo=True)
-        if "rotational_damping_nms_per_deg" in v:
-            if rot is None:
-                raise rd.fail(f"{p}.rotational_damping_nms_per_deg", v["rotational_damping_nms_per_deg"],
-                              "rotational damping only with a rotational_nm_per_deg stiffness")
-            rot_c = rd.number(v, "rotational_damping_nms_per_deg", p, lo=0.0, hi=1e6)
-        out[name] = Bushing(k, c, rot, rot_c or 0.0)
+    out = {}
+    for name, v in bushings(template).read(rd, d, path).items():
+        p = f"{path}.{name}"
+        rot = v.get("rotational_nm_per_deg")
+        if "rotational_damping_nms_per_deg" in v and rot is None:
+            raise rd.fail(f"{p}.rotational_damping_nms_per_deg", v["rotational_damping_nms_per_deg"],
+                          "rotational damping only with a rotational_nm_per_deg stiffness")
+        k, c = (_axes(rd, v, BUSHING.field(key), p) for key in ("translational_n_per_mm",
+                                                                "translational_damping_ns_per_m"))
+        out[name] = Bushing(k, c, rot, v.get("rotational_damping_nms_per_deg", 0.0))
     return out
 
 
-def _axes(rd, d: dict, key: str, path: str, positive: bool) -> tuple[float, float, float]:
-    """A number (the same for X, Y, Z) or [x, y, z]; stiffness > 0, damping >= 0."""
-    v = d[key]
+def _axes(rd, d: dict, f: Field, path: str) -> tuple[float, float, float]:
+    """Field ``f`` of a bushing: a number (the same for X, Y, Z) or [x, y, z], within its bounds."""
+    v = d[f.key]
     vals = [v] * 3 if isinstance(v, (int, float)) and not isinstance(v, bool) else v
-    what = "stiffness > 0" if positive else "damping >= 0"
     if not isinstance(vals, list) or len(vals) != 3:
-        raise rd.fail(f"{path}.{key}", v, f"a number or [x, y, z] (vehicle axes), {what}")
+        raise rd.fail(f"{path}.{f.key}", v, f.expected())
     out = []
     for x in vals:
         if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(float(x)):
-            raise rd.fail(f"{path}.{key}", v, f"finite numbers, {what}")
-        if (positive and x <= 0) or x < 0 or x > MAX_BUSH_N_PER_MM:
-            raise rd.fail(f"{path}.{key}", v, f"{what} and <= {MAX_BUSH_N_PER_MM:g} each (a rigid joint: leave "
-                          "the bushing out)")
+            raise rd.fail(f"{path}.{f.key}", v, f"finite numbers: {f.expected()}")
+        if (x <= f.lo if f.strict_lo else x < f.lo) or x > f.hi:
+            raise rd.fail(f"{path}.{f.key}", v, f"{f.expected()} ({f.why})" if f.why else f.expected())
         out.append(float(x))
     return tuple(out)

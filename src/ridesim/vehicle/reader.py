@@ -1,7 +1,9 @@
 """Vehicle file (TOML) -> validated, immutable ``Vehicle``; the built-in paper sedan.
 
-Units are in the key names (mm, kg, deg, N/mm, N s/m, kg m^2). Every error names the
-file, the key path, what was found and what was expected, as one ``VehicleError``.
+Units are in the key names (mm, kg, deg, N/mm, N s/m, kg m^2). The keys are declared once,
+in vehicle/fields.py (and force_elements.py): reading and exporting go through those sections.
+Every error names the file, the key path, what was found and what was expected, as one
+``VehicleError``.
 Conversion between the file's units and SI happens here only: :func:`si`, :func:`si_rate`
 and :func:`to_mm` (used by the MJCF builder, statics and ride runs).
 """
@@ -17,8 +19,9 @@ from typing import Any
 import numpy as np
 
 from ridesim import inputs, schema
-from ridesim.vehicle import bounds, force_elements as fe
+from ridesim.vehicle import fields, force_elements as fe
 from ridesim.vehicle import tir as tirfile
+from ridesim.vehicle.fields import SENSOR_NAMES
 from ridesim.errors import UserError
 from ridesim.kinematics.linkage import AssemblyError, Linkage
 from ridesim.vehicle.rigid_ring import RingTyre
@@ -26,7 +29,6 @@ from ridesim.kinematics.sdf import SDF_NAMES, Corner, spin_axis_from_alignment
 from ridesim.templates import TEMPLATES, Template
 
 BUILTIN_NAME = "paper-sedan"
-SENSOR_NAMES = ("driver", "floor", "steering", "vip", "passenger")
 MODE_TARGETS = ("test", "paper_model")
 MM = 1e-3  # the one mm -> m factor
 
@@ -48,6 +50,28 @@ def to_mm(m):
 
 class VehicleError(UserError):
     """A vehicle file that cannot be used; the message says where and why."""
+
+
+@dataclass(frozen=True)
+class Visual:
+    """[body.visual]: the body's look in a video only (model/visuals.py): ``mesh`` (STL, OBJ,
+    glTF/GLB or PLY, vehicle frame; its absolute path), ``units`` of its coordinates ("mm" or "m")."""
+
+    mesh: str
+    units: str = "mm"
+
+
+@dataclass(frozen=True)
+class Body:
+    """[body]: the sprung body as a whole. ``mass_kg``; ``cg_mm`` (vehicle frame);
+    ``inertia_kgm2`` (principal, about the CG: roll, pitch, yaw); ``flex``: how it flexes, as
+    the body source read it; ``visual``: a mesh for videos, or None."""
+
+    mass_kg: float
+    cg_mm: tuple[float, float, float]
+    inertia_kgm2: tuple[float, float, float]
+    flex: dict[str, Any]
+    visual: Visual | None = None
 
 
 @dataclass(frozen=True)
@@ -206,7 +230,7 @@ class Axle:
 @dataclass(frozen=True)
 class Vehicle:
     name: str
-    body: dict[str, Any]
+    body: Body
     axles: dict[str, Axle]
     sensors: dict[str, tuple[float, float, float]]
     seats: dict[str, Any] = field(default_factory=dict)  # position -> seat (ridesim.seats)
@@ -238,47 +262,15 @@ class Vehicle:
         return v
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain data in the vehicle-file layout (for TOML export)."""
-        out: dict[str, Any] = {"name": self.name, "body": _plain(self.body), "axles": {}}
-        for pos, ax in self.axles.items():
-            tg = {"travel_mm": list(ax.targets.travel_mm)}
-            tg.update({f"{k}_{_FR_UNIT[k]}": list(v) for k, v in ax.targets.curves.items()})
-            if ax.spring.table is not None:
-                spring: dict[str, Any] = {"force_table_n": ax.spring.table.rows()}
-            else:
-                spring = {"rate_n_per_mm": ax.spring.rate_n_per_mm}
-            if ax.damper is None:
-                spring["damping_ns_per_m"] = ax.spring.damping_ns_per_m
-            if ax.spring.table is None and ax.spring.free_length_mm is not None:
-                spring["free_length_mm"] = ax.spring.free_length_mm
-            elif ax.spring.table is None and ax.spring.preload_n is not None:
-                spring["preload_n"] = ax.spring.preload_n
-            out["axles"][pos] = {
-                "suspension": ax.template.name,
-                "static_toe_deg": ax.static_toe_deg,
-                "static_camber_deg": ax.static_camber_deg,
-                "dp_set": ax.dp_set,
-                "hardpoints": {k: list(v) for k, v in ax.hardpoints.items()},
-                "masses": _plain(ax.masses),
-                "spring": spring,
-                "tyre": _tyre_dict(ax.tyre),
-                "targets": tg,
-            }
-            extra = out["axles"][pos]
-            if ax.damper is not None:
-                extra["damper"] = {"force_table_n": ax.damper.rows()}
-            for name in ("bump_stop", "rebound_stop"):
-                stop = getattr(ax, name)
-                if stop is not None:
-                    extra[name] = {"clearance_mm": stop.clearance_mm, "force_table_n": stop.table.rows()}
-            if ax.bushings:
-                extra["bushings"] = {k: b.to_dict() for k, b in ax.bushings.items()}
-            if ax.anti_roll_bar is not None:
-                extra["anti_roll_bar"] = _plain(ax.anti_roll_bar.__dict__)
-        out["sensors"] = {f"{k}_mm": list(v) for k, v in self.sensors.items()}
-        if self.seats:
-            out["seats"] = {p: seat.to_dict() for p, seat in self.seats.items()}
-        return out
+        """Plain data in the vehicle-file layout (for TOML export), written through fields.VEHICLE."""
+        b = self.body
+        body = {"mass_kg": b.mass_kg, "cg_mm": b.cg_mm, "inertia_kgm2": b.inertia_kgm2, "flex": b.flex,
+                "visual": None if b.visual is None else {"mesh": b.visual.mesh, "units": b.visual.units}}
+        return fields.VEHICLE.dump({
+            "name": self.name, "body": body, "axles": {pos: _axle_dict(ax) for pos, ax in self.axles.items()},
+            "sensors": {f"{k}_mm": v for k, v in self.sensors.items()},
+            "seats": {p: seat.to_dict() for p, seat in self.seats.items()} or None,
+        })
 
     def to_toml(self) -> str:
         import tomli_w
@@ -286,17 +278,39 @@ class Vehicle:
         return tomli_w.dumps(self.to_dict())
 
 
+def _axle_dict(ax: Axle) -> dict[str, Any]:
+    """An axle's values by fields.AXLE's keys (the exporter)."""
+    sp = ax.spring
+    if sp.table is not None:
+        spring: dict[str, Any] = {"force_table_n": sp.table.rows()}
+    else:
+        spring = {"rate_n_per_mm": sp.rate_n_per_mm, "free_length_mm": sp.free_length_mm,
+                  "preload_n": sp.preload_n if sp.free_length_mm is None else None}
+    if ax.damper is None:
+        spring["damping_ns_per_m"] = sp.damping_ns_per_m
+    stops = {name: None if stop is None else {"clearance_mm": stop.clearance_mm, "force_table_n": stop.table.rows()}
+             for name, stop in (("bump_stop", ax.bump_stop), ("rebound_stop", ax.rebound_stop))}
+    bar = ax.anti_roll_bar
+    return {
+        "suspension": ax.template.name, "hardpoints": ax.hardpoints, "static_toe_deg": ax.static_toe_deg,
+        "static_camber_deg": ax.static_camber_deg, "dp_set": ax.dp_set, "masses": ax.masses, "spring": spring,
+        "damper": None if ax.damper is None else {"force_table_n": ax.damper.rows()},
+        "tyre": _tyre_dict(ax.tyre),
+        "targets": {"travel_mm": ax.targets.travel_mm,
+                    **{fields.TARGET_KEYS[fr]: v for fr, v in ax.targets.curves.items()}},
+        **stops,
+        "bushings": {k: b.to_dict() for k, b in ax.bushings.items()} or None,
+        "anti_roll_bar": None if bar is None else dict(bar.__dict__),
+    }
+
+
 def _tyre_dict(t: Tyre) -> dict[str, Any]:
     """The tyre table, self-contained: the .tir keys inline (no property file to find)."""
     out = {"model": t.model, "free_radius_mm": t.free_radius_mm, "stiffness_n_per_mm": t.stiffness_n_per_mm,
            "damping_ns_per_m": t.damping_ns_per_m, "width_mm": t.width_mm}
     if t.tir is not None:
-        out["tir"] = _plain(t.tir)
+        out["tir"] = schema.plain(t.tir)
     return out
-
-
-def _plain(d: dict[str, Any]) -> dict[str, Any]:
-    return {k: (list(v) if isinstance(v, tuple) else _plain(v) if isinstance(v, dict) else v) for k, v in d.items()}
 
 
 def axle_frs(template: Template, position: str) -> tuple[str, ...]:
@@ -305,41 +319,27 @@ def axle_frs(template: Template, position: str) -> tuple[str, ...]:
     return SDF_NAMES if template.steering_axis is not None and position == "front" else SDF_NAMES[:3]
 
 
-_FR_UNIT = {"toe": "deg", "camber": "deg", "wheelbase_change": "mm", "kingpin_offset": "mm", "caster": "deg"}
-
-
 # --- reading and validation ------------------------------------------------------------
 class _Reader(schema.Reader):
-    """schema.Reader for a vehicle file: VehicleError, ridesim.vehicle.bounds for numbers read
-    without bounds of their own, and a description of each missing key."""
+    """schema.Reader for a vehicle file: VehicleError, and the bounds of the masses (which
+    their reading gives no bounds of its own)."""
 
     def __init__(self, origin: str, base_dir: Path | None = None):
         super().__init__(origin, base_dir, VehicleError, _bound)
 
-    def table(self, d: Any, path: str, required: tuple[str, ...], optional: tuple[str, ...] = (),
-              describe=None) -> dict:
-        return super().table(d, path, required, optional, describe or _describe)
-
 
 def _bound(path: str) -> tuple[float, float, str] | None:
-    b = bounds.find(path)
-    return None if b is None else (b.lo, b.hi, b.unit)
-
-
-def _join(path: str, key: str) -> str:
-    return f"{path}.{key}" if path else key
+    """axles.<axle>.masses.<key>: fields.MASS or fields.MASS_INERTIA."""
+    parts = path.split(".")
+    if len(parts) != 4 or parts[0] != "axles" or parts[2] != "masses":
+        return None
+    f = fields.MASS_INERTIA if parts[3].endswith("_kgm2") else fields.MASS
+    return f.lo, f.hi, f.unit
 
 
 def _describe(key: str, path: str = "") -> str:
-    if path.endswith(".hardpoints"):
-        return "the hardpoint as [x, y, z] in mm (right corner)"
-    if key.endswith("_mm") and key not in ("travel_mm",):
-        return "a value in mm"
-    return {"hardpoints": "a table of hardpoints", "suspension": "a suspension type",
-            "name": "the vehicle's name (a string)", "body": "a [body] table", "axles": "an [axles] table",
-            "sensors": "a [sensors] table", "front": "a table for the front axle", "rear": "a table for the rear axle",
-            "masses": "a table of masses", "spring": "a [spring] table", "tyre": "a [tyre] table",
-            "targets": "a table of target curves", "flex": "a [body.flex] table"}.get(key, "a value")
+    """What a missing tyre key must be."""
+    return "a value in mm" if key.endswith("_mm") else "a value"
 
 
 def load(path: str | Path | None = None) -> Vehicle:
@@ -364,49 +364,27 @@ def parse(text: str, origin: str = "<vehicle>", base_dir: Path | None = None) ->
     except UserError as e:
         raise VehicleError(str(e)) from None
     rd = _Reader(origin, base_dir)
-    rd.table(doc, "", ("name", "body", "axles", "sensors"), ("seats",))
-    name = doc["name"]
-    if not isinstance(name, str) or not name.strip():
-        raise rd.fail("name", name, "a non-empty string")
-    body = _body(rd, doc["body"])
-    axles_doc = rd.table(doc["axles"], "axles", ("front", "rear"))
-    axles = {pos: _axle(rd, axles_doc[pos], f"axles.{pos}", pos) for pos in ("front", "rear")}
-    sens = rd.table(doc["sensors"], "sensors", tuple(f"{s}_mm" for s in SENSOR_NAMES))
-    sensors = {s: rd.vector(sens, f"{s}_mm", "sensors") for s in SENSOR_NAMES}
+    top = fields.VEHICLE.read(rd, doc, "")
+    body = _body(rd, top["body"])
+    axles = {pos: _axle(rd, top["axles"][pos], f"axles.{pos}", pos) for pos in fields.AXLES}
+    sensors = {s: top["sensors"][f"{s}_mm"] for s in SENSOR_NAMES}
     from ridesim.seats import layout as seat
 
-    seats = seat.read(origin, doc.get("seats"))
-    vehicle = Vehicle(name.strip(), body, axles, sensors, seats, source=text, origin=origin, folder=base_dir)
+    seats = seat.read(origin, top.get("seats"))
+    vehicle = Vehicle(top["name"], body, axles, sensors, seats, source=text, origin=origin, folder=base_dir)
     _check_assembly(origin, vehicle)
-    if seats and body["flex"].get("source", "lumps") != "lumps":
+    if seats and body.flex.get("source", "lumps") != "lumps":
         raise VehicleError(f"{origin}: seats: a seat stands on a body lump; expected body.flex.source = \"lumps\"")
     return vehicle
 
 
-def _body(rd: _Reader, d: Any) -> dict[str, Any]:
-    rd.table(d, "body", ("mass_kg", "cg_mm", "inertia_kgm2", "flex"), ("visual",))
-    out = {
-        "mass_kg": rd.number(d, "mass_kg", "body"),
-        "cg_mm": rd.vector(d, "cg_mm", "body"),
-        "inertia_kgm2": rd.inertia(d, "inertia_kgm2", "body"),
-        "flex": _flex(rd, d["flex"]),
-    }
-    if "visual" in d:
-        out["visual"] = _visual(rd, d["visual"])
-    return out
-
-
-def _visual(rd: _Reader, d: Any) -> dict[str, Any]:
-    """[body.visual]: the body's look in a video only (model/visuals.py): ``mesh`` (STL, OBJ,
-    glTF/GLB or PLY, vehicle frame), ``units`` of its coordinates ("mm", the default, or "m")."""
-    p = "body.visual"
-    rd.table(d, p, ("mesh",), ("units",))
-    v = d["mesh"]
-    if not isinstance(v, str) or not v.strip():
-        raise rd.fail(f"{p}.mesh", v, "a mesh file name (STL, OBJ, glTF/GLB or PLY, relative to the vehicle file)")
-    base = Path(rd.origin).parent if not rd.origin.startswith("<") else Path.cwd()
-    return {"mesh": str((base / v).resolve()),
-            "units": rd.choice(d, "units", p, FE_LENGTH_UNITS) if "units" in d else "mm"}
+def _body(rd: _Reader, b: dict[str, Any]) -> Body:
+    """[body] as fields.BODY read it; the flex table read by its body source."""
+    visual = b.get("visual")
+    if visual is not None:
+        base = Path(rd.origin).parent if not rd.origin.startswith("<") else Path.cwd()
+        visual = Visual(str((base / visual["mesh"]).resolve()), visual["units"])
+    return Body(b["mass_kg"], b["cg_mm"], b["inertia_kgm2"], _flex(rd, b["flex"]), visual)
 
 
 BODY_SOURCES = ("lumps", "fe")
@@ -514,22 +492,15 @@ _MASS_KEYS = {
 }
 
 
-def _axle(rd: _Reader, d: Any, path: str, position: str) -> Axle:
-    rd.table(d, path, ("suspension", "hardpoints", "masses", "spring", "tyre", "targets"),
-             ("static_toe_deg", "static_camber_deg", "dp_set", "damper", "bump_stop", "rebound_stop", "bushings",
-              "anti_roll_bar"))
-    kind = rd.choice(d, "suspension", path, tuple(TEMPLATES))
+def _axle(rd: _Reader, d: dict[str, Any], path: str, position: str) -> Axle:
+    """[axles.<axle>] as fields.AXLE read it; the tables that depend on its template read here."""
+    kind = d["suspension"]
     tpl = TEMPLATES[kind]
-    names = tpl.names + ("tyre_contact",)
-    hp_doc = rd.table(d["hardpoints"], f"{path}.hardpoints", names)
-    hps = {n: rd.vector(hp_doc, n, f"{path}.hardpoints") for n in names}
-    for n in names:
-        if hps[n][1] <= 0:
-            raise rd.fail(f"{path}.hardpoints.{n}", list(hps[n]), "the right corner (y > 0 mm)")
+    hps = fields.hardpoints(tpl).read(rd, d["hardpoints"], f"{path}.hardpoints")
+    for n, x in hps.items():
+        if x[1] <= 0:
+            raise rd.fail(f"{path}.hardpoints.{n}", list(x), "the right corner (y > 0 mm)")
     _check_geometry(rd, tpl, hps, f"{path}.hardpoints")
-    toe = rd.number(d, "static_toe_deg", path) if "static_toe_deg" in d else 0.0
-    camber = rd.number(d, "static_camber_deg", path) if "static_camber_deg" in d else 0.0
-    dp_set = rd.choice(d, "dp_set", path, ("paper", "all")) if "dp_set" in d else "paper"
     mk = _MASS_KEYS[kind]
     m_doc = rd.table(d["masses"], f"{path}.masses", mk)
     masses: dict[str, Any] = {}
@@ -556,17 +527,17 @@ def _axle(rd: _Reader, d: Any, path: str, position: str) -> Axle:
              for name in ("bump_stop", "rebound_stop") if name in d}
     bushings = fe.read_bushings(rd, d["bushings"], f"{path}.bushings", kind) if "bushings" in d else {}
     bar = _anti_roll_bar(rd, d["anti_roll_bar"], f"{path}.anti_roll_bar", tpl) if "anti_roll_bar" in d else None
-    return Axle(position, tpl, hps, toe, camber, dp_set, masses, spring, tyre, targets, damper,
+    return Axle(position, tpl, hps, d["static_toe_deg"], d["static_camber_deg"], d["dp_set"], masses, spring,
+                tyre, targets, damper,
                 stops.get("bump_stop"), stops.get("rebound_stop"), bushings, bar)
 
 
 def _anti_roll_bar(rd: _Reader, d: Any, path: str, tpl: Template) -> AntiRollBar:
-    points = ("pivot_mm", "link_upper_mm", "link_lower_mm")
-    rd.table(d, path, ("rate_nm_per_deg", "attach") + points)
-    rate = rd.number(d, "rate_nm_per_deg", path, lo=0.0, hi=1e5)
+    """[anti_roll_bar]: fields.ANTI_ROLL_BAR with attach one of the template's bodies, then its geometry."""
     bodies = ("carrier",) + tuple(j.name for j in tpl.joints if j.kind == "SR")
-    attach = rd.choice(d, "attach", path, bodies)
-    pivot, upper, lower = (rd.vector(d, k, path) for k in points)
+    v = fields.ANTI_ROLL_BAR.replace("attach", choices=bodies).read(rd, d, path)
+    points = ("pivot_mm", "link_upper_mm", "link_lower_mm")
+    pivot, upper, lower = (v[k] for k in points)
     for k, x in zip(points, (pivot, upper, lower)):
         if x[1] <= 0:
             raise rd.fail(f"{path}.{k}", list(x), "the right corner (y > 0 mm)")
@@ -582,7 +553,7 @@ def _anti_roll_bar(rd: _Reader, d: Any, path: str, tpl: Template) -> AntiRollBar
     if abs(link @ swing) < 0.1 * np.linalg.norm(link) * np.linalg.norm(swing):
         raise rd.fail(f"{path}.link_lower_mm", list(lower), "a drop link that turns the lever (it lies along "
                       "the lever, where the lever cannot follow the wheel)")
-    return AntiRollBar(rate, attach, pivot, upper, lower)
+    return AntiRollBar(v["rate_nm_per_deg"], v["attach"], pivot, upper, lower)
 
 
 _TYRE_KEYS = {  # vehicle-file key -> (.tir section, key, factor to SI, bounds in the vehicle file's unit)
@@ -703,8 +674,8 @@ def property_files(v: Vehicle) -> dict[str, str]:
     return out
 
 
-def _spring(rd: _Reader, d: Any, path: str, tpl: Template, hps: dict, damper: fe.Table | None) -> Spring:
-    rd.table(d, path, (), ("rate_n_per_mm", "damping_ns_per_m", "preload_n", "free_length_mm", "force_table_n"))
+def _spring(rd: _Reader, d: dict, path: str, tpl: Template, hps: dict, damper: fe.Table | None) -> Spring:
+    """[spring] as fields.SPRING read it: a rate or a force table, the damping or a damper table."""
     if damper is None and "damping_ns_per_m" not in d:
         raise VehicleError(f"{rd.origin}: {path}.damping_ns_per_m: missing; expected a linear damping in N s/m "
                            f"(or a [{path.removesuffix('.spring')}.damper] force_table_n)")
@@ -714,24 +685,23 @@ def _spring(rd: _Reader, d: Any, path: str, tpl: Template, hps: dict, damper: fe
     if damper is not None:
         damping = float(damper.slope(fe.damper_reference(damper)))
     else:
-        damping = rd.number(d, "damping_ns_per_m", path)
+        damping = d["damping_ns_per_m"]
     if "force_table_n" in d:
         return _spring_table(rd, d, path, tpl, hps, damping)
     if "rate_n_per_mm" not in d:
         raise VehicleError(f"{rd.origin}: {path}.rate_n_per_mm: missing; expected a spring rate in N/mm "
                            "(or force_table_n = [[length_mm, force_n], ...])")
-    rate = rd.number(d, "rate_n_per_mm", path)
+    rate = d["rate_n_per_mm"]
     if "preload_n" in d and "free_length_mm" in d:
         raise VehicleError(f"{rd.origin}: {path}: both preload_n and free_length_mm given; expected at most one")
     if "free_length_mm" in d:
-        free = rd.number(d, "free_length_mm", path)
+        free = d["free_length_mm"]
         installed = float(np.linalg.norm(np.subtract(*(hps[p] for p in tpl.spring_points))))
         if free < installed:
             raise rd.fail(f"{path}.free_length_mm", free, f"at least the installed length {installed:.1f} mm "
                           "(the spring would pull at design)")
         return Spring(rate, damping, rate * (free - installed), free)
-    preload = rd.number(d, "preload_n", path) if "preload_n" in d else None
-    return Spring(rate, damping, preload)
+    return Spring(rate, damping, d.get("preload_n"))
 
 
 def _spring_table(rd: _Reader, d: dict, path: str, tpl: Template, hps: dict, damping: float) -> Spring:
@@ -754,17 +724,19 @@ def _spring_table(rd: _Reader, d: dict, path: str, tpl: Template, hps: dict, dam
 
 
 def _targets(rd: _Reader, d: Any, path: str, frs: tuple[str, ...]) -> Targets:
-    keys = tuple(f"{fr}_{_FR_UNIT[fr]}" for fr in frs)
-    rd.table(d, path, ("travel_mm",) + keys)
-    travel = d["travel_mm"]
-    if not isinstance(travel, list) or not 2 <= len(travel) <= bounds.MAX_TARGET_POINTS:
-        raise rd.fail(f"{path}.travel_mm", travel, f"a list of 2..{bounds.MAX_TARGET_POINTS} strokes in mm")
-    tr = rd.vector(d, "travel_mm", path, n=len(travel))
+    """[targets] of an axle with functional requirements ``frs`` (fields.targets)."""
+    v = fields.targets(frs).read(rd, d, path)
+    tr = v["travel_mm"]
+    if not 2 <= len(tr) <= fields.MAX_TARGET_POINTS:
+        raise rd.fail(f"{path}.travel_mm", list(tr), f"a list of 2..{fields.MAX_TARGET_POINTS} strokes in mm")
     if any(b <= a for a, b in zip(tr, tr[1:])):
         raise rd.fail(f"{path}.travel_mm", list(tr), "strictly increasing strokes")
     curves = {}
-    for fr, key in zip(frs, keys):
-        curves[fr] = rd.vector(d, key, path, n=len(tr))
+    for fr in frs:
+        key = fields.TARGET_KEYS[fr]
+        curves[fr] = v[key]
+        if len(curves[fr]) != len(tr):
+            raise rd.fail(f"{path}.{key}", list(curves[fr]), f"a list of {len(tr)} numbers (one per travel_mm)")
         if not any(curves[fr]):
             raise rd.fail(f"{path}.{key}", list(curves[fr]), "a desired curve that is not identically zero "
                           "(the performance index, Eq. 5, divides by its square)")
