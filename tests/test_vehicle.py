@@ -167,6 +167,16 @@ def test_builtin_export_checks_ok(exported_text, tmp_path, cli):
     r = cli("vehicle", "check", path)
     assert r.returncode == 0, r.stderr
     assert "OK" in r.stdout
+    assert "defaults" not in r.stdout  # the exported file gives every key
+
+
+def test_check_lists_the_keys_left_at_their_default(exported_text, tmp_path, cli):
+    path = tmp_path / "short.toml"
+    path.write_text(exported_text.replace("static_toe_deg = 0.0\n", "", 1).replace('dp_set = "paper"', "", 1))
+    r = cli("vehicle", "check", path)
+    assert r.returncode == 0, r.stderr
+    assert 'defaults (keys not given; docs/vehicle-file.md): axles.front.static_toe_deg = 0.0, axles.front.dp_set = ' \
+        '"paper"' in r.stdout
 
 
 # ---------------------------------------------------------------------------------------

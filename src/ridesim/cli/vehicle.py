@@ -1,6 +1,7 @@
 """``ridesim vehicle``: export or check a vehicle file."""
 from __future__ import annotations
 
+import json
 import sys
 
 from ridesim.outputs import OutputPlan
@@ -22,10 +23,14 @@ def cmd_vehicle(args) -> int:
         return 0
     from ridesim.ride import vehicle_check
 
-    v = vehicle.load(args.file)
+    defaulted: list = []
+    v = vehicle.load(args.file, defaulted)  # every key checked against its declaration (vehicle/fields.py)
     rep = vehicle_check.check(v)
     print(f"{args.file}: OK: vehicle {v.name!r}, front {v.axle('front').template.title}, "
           f"rear {v.axle('rear').template.title}; checked {', '.join(rep.steps)} in {rep.wall_s:.1f} s")
+    if defaulted:
+        print("  defaults (keys not given; docs/vehicle-file.md): "
+              + ", ".join(f"{key} = {json.dumps(value)}" for key, value in defaulted))
     for pos, ax in v.axles.items():
         if ax.tyre.property_file:
             from ridesim.vehicle import tir
@@ -37,7 +42,7 @@ def cmd_vehicle(args) -> int:
                      f"{', ...' if len(unused) > 6 else ''})" if unused else ""))
         est = ax.tyre.ring_estimates() if ax.tyre.model == "rigid_ring" else {}
         if est:
-            print(f"    estimated (not in the file; docs/tyre-files.md): "
+            print("    estimated (not in the file; docs/tyre-files.md): "
                   + ", ".join(f"{k} = {x:.4g}" for k, x in est.items()))
         if ax.tyre.not_modelled:
             print("    not modelled: " + ", ".join(f"{k} = {x:.4g}" for k, x in ax.tyre.not_modelled.items()))

@@ -342,23 +342,25 @@ def _describe(key: str, path: str = "") -> str:
     return "a value in mm" if key.endswith("_mm") else "a value"
 
 
-def load(path: str | Path | None = None) -> Vehicle:
-    """Read and validate a vehicle file; None gives the built-in paper sedan."""
+def load(path: str | Path | None = None, defaulted: list | None = None) -> Vehicle:
+    """Read and validate a vehicle file; None gives the built-in paper sedan. ``defaulted``
+    (a list) receives (key path, default) of each key the file leaves at its default."""
     if path is None:
         data = resources.files("ridesim").joinpath("data")
         text = data.joinpath("paper_sedan.toml").read_text()
-        return parse(text, f"<built-in {BUILTIN_NAME}>", Path(str(data)))
+        return parse(text, f"<built-in {BUILTIN_NAME}>", Path(str(data)), defaulted)
     p = Path(path)
     try:
         text = inputs.read_text(p, "TOML vehicle file")
     except UserError as e:
         raise VehicleError(str(e)) from None
-    return parse(text, str(p), p.parent)
+    return parse(text, str(p), p.parent, defaulted)
 
 
-def parse(text: str, origin: str = "<vehicle>", base_dir: Path | None = None) -> Vehicle:
+def parse(text: str, origin: str = "<vehicle>", base_dir: Path | None = None,
+          defaulted: list | None = None) -> Vehicle:
     """Parse TOML text into a validated Vehicle (``origin`` names it in errors; relative
-    ``property_file`` names are found in ``base_dir``)."""
+    ``property_file`` names are found in ``base_dir``; ``defaulted`` as for :func:`load`)."""
     try:
         doc = inputs.parse_toml(text, origin)
     except UserError as e:
@@ -375,6 +377,8 @@ def parse(text: str, origin: str = "<vehicle>", base_dir: Path | None = None) ->
     _check_assembly(origin, vehicle)
     if seats and body.flex.get("source", "lumps") != "lumps":
         raise VehicleError(f"{origin}: seats: a seat stands on a body lump; expected body.flex.source = \"lumps\"")
+    if defaulted is not None:
+        defaulted.extend(rd.defaulted)
     return vehicle
 
 
