@@ -96,8 +96,8 @@ class Field:
 
 
     def missing(self) -> str:
-        """What a missing key's error expects: the field's doc and its kind."""
-        return f"{self.doc} ({self.expected()})" if self.kind != "any" or self.expect else self.doc
+        """What a missing key's error expects: its kind, then the field's doc."""
+        return f"{self.expected()} ({self.doc})" if self.kind != "any" or self.expect else self.doc
 
 
 def _range(lo: float | None, hi: float | None, strict_lo: bool = False) -> str:
@@ -164,6 +164,15 @@ class Section:
         if unknown:
             raise ValueError(f"[{self.path}] has no field {', '.join(unknown)}")
         return {f.key: _dump(f, values[f.key]) for f in self.fields if values.get(f.key) is not None}
+
+    def values_of(self, obj: Any) -> dict[str, Any]:
+        """The values of ``obj`` (a dataclass whose attributes are named as the fields' keys;
+        a table field's value likewise, or None) for :meth:`dump`."""
+        out = {}
+        for f in self.fields:
+            v = getattr(obj, f.key)
+            out[f.key] = f.section.values_of(v) if f.kind == "table" and v is not None else v
+        return out
 
     def markdown(self, level: int = 3, title: str | None = None) -> str:
         """The section's reference table (key, type and range, unit, default, doc and the

@@ -263,11 +263,8 @@ class Vehicle:
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data in the vehicle-file layout (for TOML export), written through fields.VEHICLE."""
-        b = self.body
-        body = {"mass_kg": b.mass_kg, "cg_mm": b.cg_mm, "inertia_kgm2": b.inertia_kgm2, "flex": b.flex,
-                "visual": None if b.visual is None else {"mesh": b.visual.mesh, "units": b.visual.units}}
         return fields.VEHICLE.dump({
-            "name": self.name, "body": body, "axles": {pos: _axle_dict(ax) for pos, ax in self.axles.items()},
+            "name": self.name, "body": fields.BODY.values_of(self.body), "axles": {pos: _axle_dict(ax) for pos, ax in self.axles.items()},
             "sensors": {f"{k}_mm": v for k, v in self.sensors.items()},
             "seats": {p: seat.to_dict() for p, seat in self.seats.items()} or None,
         })
@@ -300,7 +297,7 @@ def _axle_dict(ax: Axle) -> dict[str, Any]:
                     **{fields.TARGET_KEYS[fr]: v for fr, v in ax.targets.curves.items()}},
         **stops,
         "bushings": {k: b.to_dict() for k, b in ax.bushings.items()} or None,
-        "anti_roll_bar": None if bar is None else dict(bar.__dict__),
+        "anti_roll_bar": None if bar is None else fields.ANTI_ROLL_BAR.values_of(bar),
     }
 
 
@@ -337,7 +334,7 @@ def _bound(path: str) -> tuple[float, float, str] | None:
     return f.lo, f.hi, f.unit
 
 
-def _describe(key: str, path: str = "") -> str:
+def _describe(key: str) -> str:
     """What a missing tyre key must be."""
     return "a value in mm" if key.endswith("_mm") else "a value"
 
