@@ -96,8 +96,8 @@ class Field:
 
 
     def missing(self) -> str:
-        """What a missing key's error expects: its kind, then the field's doc."""
-        return f"{self.expected()} ({self.doc})" if self.kind != "any" or self.expect else self.doc
+        """What a missing key's error expects: the field's doc, then its kind."""
+        return f"{self.doc} ({self.expected()})" if self.kind != "any" or self.expect else self.doc
 
 
 def _range(lo: float | None, hi: float | None, strict_lo: bool = False) -> str:

@@ -102,7 +102,7 @@ def hardpoints(tpl: Template) -> Section:
     """[hardpoints] of template ``tpl``: its points, then tyre_contact, each required."""
     return Section("axles.<axle>.hardpoints", f"The right corner's points of the {tpl.title} (mm, vehicle "
                    "frame, y > 0); the left corner mirrors them.",
-                   tuple(_point(h.name, h.label) for h in tpl.hardpoints)
+                   tuple(_point(h.name, f"the {h.label} point") for h in tpl.hardpoints)
                    + (_point("tyre_contact", "the tyre's contact point at design, >= 100 mm below the wheel "
                              "centre"),))
 
@@ -150,7 +150,7 @@ SENSORS = Section("sensors", "Where ride comfort is measured (vehicle frame): ea
                   tuple(_point(f"{s}_mm", _SENSOR_DOCS[s]) for s in SENSOR_NAMES))
 
 VEHICLE = Section("", "The top level of a vehicle file.", (
-    Field("name", "string", "the vehicle's name (in reports and file names)"),
+    Field("name", "string", "the vehicle's name, in reports and file names"),
     Field("body", "table", "the sprung body", section=BODY),
     Field("axles", "table", "the front and rear axles", section=AXLES_SECTION),
     Field("sensors", "table", "the measuring points", section=SENSORS),
