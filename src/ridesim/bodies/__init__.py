@@ -27,7 +27,7 @@ DEFAULT = lumped.SOURCE.name  # a [body.flex] without ``source``
 
 def of(vehicle: Vehicle) -> BodySource:
     """The body source of a vehicle."""
-    return BODIES.get(vehicle.body["flex"].source)
+    return BODIES.get(vehicle.body.flex.source)
 
 
 def read(rd: schema.Reader, d: Any, sensors: tuple[str, ...], path: str = "body.flex") -> Any:

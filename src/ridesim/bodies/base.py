@@ -160,7 +160,9 @@ class BodySource(ABC):
 
 def body_key(vehicle: Vehicle) -> dict:
     """The vehicle's [body] as plain data (its flex settings as their table), for cache keys."""
-    return {k: (v.to_dict() if k == "flex" else v) for k, v in vehicle.body.items()}
+    b = vehicle.body
+    return {"mass_kg": b.mass_kg, "cg_mm": b.cg_mm, "inertia_kgm2": b.inertia_kgm2, "flex": b.flex.to_dict(),
+            "visual": None if b.visual is None else (b.visual.mesh, b.visual.units)}
 
 
 def cache_key(*parts) -> str:
@@ -184,6 +186,6 @@ def core_less(vehicle: Vehicle, m_tot: float, cg: np.ndarray, i_tot: np.ndarray,
     i0 = 0.5 * (i0 + i0.T)
     e = np.linalg.eigvalsh(i0)  # ascending; MuJoCo needs positive inertias with A + B >= C
     if e[0] <= 1e-6 * e[2] or e[0] + e[1] < e[2]:
-        raise UserError(f"{vehicle.origin}: body.inertia_kgm2: found {list(b['inertia_kgm2'])}, expected more than "
+        raise UserError(f"{vehicle.origin}: body.inertia_kgm2: found {list(b.inertia_kgm2)}, expected more than "
                         "the lumped masses (mounts, seats, sensors) give about the CG; check it and sensors.*_mm")
     return m0, c0, i0

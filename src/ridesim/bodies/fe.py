@@ -118,7 +118,7 @@ class FESource(BodySource):
         return FEFlex(**out)
 
     def rigid(self, vehicle: Vehicle):
-        m, cg, inertia = fe_modes.with_powertrain(*fe_modes.rigid_properties(fe_modes.read(vehicle.body["flex"])),
+        m, cg, inertia = fe_modes.with_powertrain(*fe_modes.rigid_properties(fe_modes.read(vehicle.body.flex)),
                                                   getattr(vehicle, "powertrain", None))
         return m, np.asarray(cg, float) / MM, inertia
 
@@ -197,7 +197,7 @@ class FESource(BodySource):
 
     def export_arrays(self, vehicle: Vehicle, models: Models) -> dict[str, np.ndarray]:
         raise UserError(f"{vehicle.origin}: body.flex.source: found {self.name!r}, expected a lumped body to export "
-                        f"(this body already is a file: {vehicle.body['flex'].modes_file})")
+                        f"(this body already is a file: {vehicle.body.flex.modes_file})")
 
 
 def _model_modes(vehicle: Vehicle, models: Models):

@@ -353,22 +353,22 @@ def with_powertrain(m: float, cg_m: np.ndarray, inertia: np.ndarray, powertrain)
     return total, cg, inertia + m * shift(cg_m - cg) + powertrain.inertia + mp * shift(cp - cg)
 
 
-def check_against_body(m: float, cg: np.ndarray, inertia: np.ndarray, source: str, body: dict, origin: str,
+def check_against_body(m: float, cg: np.ndarray, inertia: np.ndarray, source: str, body, origin: str,
                        what: str = "the FE masses") -> None:
     """The vehicle file's [body] must describe the same body as the FE masses (``m``, ``cg`` m,
     ``inertia`` about it; with the powertrain where the car has one), within stated tolerances."""
     cg_mm = cg * 1e3
-    if abs(m / body["mass_kg"] - 1) > MASS_TOL:
-        raise FEError(f"{origin}: body.mass_kg: found {body['mass_kg']:g} kg, but {what} of {source} "
+    if abs(m / body.mass_kg - 1) > MASS_TOL:
+        raise FEError(f"{origin}: body.mass_kg: found {body.mass_kg:g} kg, but {what} of {source} "
                       f"total {m:.1f} kg; expected them to agree within {100 * MASS_TOL:g} %")
-    dist = float(np.linalg.norm(cg_mm - np.array(body["cg_mm"])))
+    dist = float(np.linalg.norm(cg_mm - np.array(body.cg_mm)))
     if dist > CG_TOL_MM:
-        raise FEError(f"{origin}: body.cg_mm: found {list(body['cg_mm'])}, but the FE body's CG is "
+        raise FEError(f"{origin}: body.cg_mm: found {list(body.cg_mm)}, but the FE body's CG is "
                       f"{[round(float(c), 1) for c in cg_mm]} mm ({dist:.0f} mm away); expected within {CG_TOL_MM:g} mm")
     diag = np.diag(inertia)
-    rel = np.abs(diag / np.array(body["inertia_kgm2"]) - 1)
+    rel = np.abs(diag / np.array(body.inertia_kgm2) - 1)
     if rel.max() > INERTIA_TOL:
-        raise FEError(f"{origin}: body.inertia_kgm2: found {list(body['inertia_kgm2'])}, but the FE body gives "
+        raise FEError(f"{origin}: body.inertia_kgm2: found {list(body.inertia_kgm2)}, but the FE body gives "
                       f"{[round(float(v), 1) for v in diag]} kg m^2 about its CG; expected within "
                       f"{100 * INERTIA_TOL:g} %")
 

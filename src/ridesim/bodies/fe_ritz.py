@@ -91,7 +91,7 @@ _PLANS: dict[str, Plan] = {}
 
 
 def _make_plan(vehicle: Vehicle, points: dict[str, tuple[str, np.ndarray]], timestep_s: float) -> Plan:
-    flex, origin = vehicle.body["flex"], vehicle.origin
+    flex, origin = vehicle.body.flex, vehicle.origin
     fe = fe_modes.read(flex)
     kept = fe_modes.select(fe, flex, origin)
     fe_modes.check_normalisation(fe, kept)

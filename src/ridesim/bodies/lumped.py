@@ -111,7 +111,7 @@ def layout(vehicle: Vehicle) -> list[Lump]:
     inboard of and above each wheel centre (the body-side hardpoints are sites on them);
     the five sensor lumps at the sensor positions; the rear-left seat mirrors the VIP seat.
     """
-    listed = vehicle.body["flex"].lumps
+    listed = vehicle.body.flex.lumps
     if listed is not None:
         return [Lump(l.name, l.pos_mm if l.pos_mm is not None else vehicle.sensors[l.name], l.mass_kg)
                 for l in listed]
@@ -146,7 +146,7 @@ def core_inertial(vehicle: Vehicle, lumps: list[Lump]) -> tuple[float, np.ndarra
     m_s, p_s = seat.point_masses(vehicle)
     m_l = np.concatenate([[l.mass_kg for l in lumps], m_s])
     p_l = np.vstack([[np.asarray(l.pos_mm, float) * MM for l in lumps], p_s])
-    return core_less(vehicle, b["mass_kg"], np.asarray(b["cg_mm"], float) * MM, np.diag(b["inertia_kgm2"]), m_l, p_l)
+    return core_less(vehicle, b.mass_kg, np.asarray(b.cg_mm, float) * MM, np.diag(b.inertia_kgm2), m_l, p_l)
 
 
 class LumpedPart(Part):
@@ -216,7 +216,7 @@ class LumpedSource(BodySource):
 
     def rigid(self, vehicle: Vehicle):
         b = vehicle.body
-        return b["mass_kg"], np.asarray(b["cg_mm"], float), np.diag(b["inertia_kgm2"])
+        return b.mass_kg, np.asarray(b.cg_mm, float), np.diag(b.inertia_kgm2)
 
     def check(self, vehicle: Vehicle, models: Models) -> None:
         core_inertial(vehicle, layout(vehicle))
@@ -276,7 +276,7 @@ def _tune(vehicle: Vehicle, models: Models) -> cp.ModalCoupling:
     mujoco.mj_forward(model, data)
     m_full = np.zeros((model.nv, model.nv))
     mujoco.mj_fullM(model, data, m_full)
-    flex = vehicle.body["flex"]
+    flex = vehicle.body.flex
     target = np.array(target_hz(flex.target))
     front, rear = vehicle.axle("front"), vehicle.axle("rear")
     shapes = cp.intended_shapes(b.body.lumps, front.hardpoints["wheel_centre"][0], rear.hardpoints["wheel_centre"][0])

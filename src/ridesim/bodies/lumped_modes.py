@@ -181,7 +181,7 @@ def npz_arrays(vehicle: Vehicle, models: Models) -> dict[str, np.ndarray]:
         inertia[i] = r_i @ np.diag(model.body_inertia[bid]) @ r_i.T
     xyz = np.array([rot.T @ (data.xipos[bid] - data.xpos[core]) for bid in bodies])
     freq = np.sqrt(np.clip(w2, 0.0, None)) / (2 * np.pi)
-    zeta = np.where(freq < ELASTIC_HZ, 0.0, vehicle.body["flex"].damping_ratio)
+    zeta = np.where(freq < ELASTIC_HZ, 0.0, vehicle.body.flex.damping_ratio)
     return {"node_id": np.arange(1, n + 1, dtype=np.int64), "xyz_mm": np.asarray(xyz, float) / MM,
             "mass_kg": model.body_mass[bodies].copy(), "inertia_kgm2": inertia[:, [0, 1, 2], [0, 1, 2]].copy(),
             "inertia_products_kgm2": np.stack([inertia[:, 0, 1], inertia[:, 0, 2], inertia[:, 1, 2]], axis=1),

@@ -131,7 +131,7 @@ class _Builder:
         ch.explicitinertial = True
         ch.mass, ch.ipos = m0, c0
         ch.fullinertia = [i0[0, 0], i0[1, 1], i0[2, 2], i0[0, 1], i0[0, 2], i0[1, 2]]
-        ch.add_site(name="chassis_cg", pos=si(self.v.body["cg_mm"]), size=[0.02] * 3)
+        ch.add_site(name="chassis_cg", pos=si(self.v.body.cg_mm), size=[0.02] * 3)
         self._body_shell(ch)
         self._cameras(ch)
         self.body.add(ch)
@@ -192,7 +192,7 @@ class _Builder:
                     rgba=[0.75, 0.12, 0.10, 0.2], contype=0, conaffinity=0, group=1)
 
     def _cameras(self, ch):
-        cg = si(self.v.body["cg_mm"])
+        cg = si(self.v.body.cg_mm)
         for name, (eye, target) in (("side", SIDE_CAMERA), ("three_quarter", THREE_QUARTER_CAMERA)):
             eye, target = cg + np.array(eye), cg + np.array(target)
             fwd = (target - eye) / np.linalg.norm(target - eye)

@@ -1,1 +1,1 @@
-"""The vehicle file (TOML) read into a validated, immutable Vehicle (reader); run bounds (bounds), force elements (force_elements), roll rates at design (roll). Tyres: ridesim.tyres."""
+"""The vehicle file (TOML) read into a validated, immutable Vehicle (reader) through its declared keys (fields; every key on docs/vehicle-file.md: reference); run bounds (bounds), force elements (force_elements), roll rates at design (roll). Tyres: ridesim.tyres; bodies: ridesim.bodies; suspension templates: ridesim.templates."""
