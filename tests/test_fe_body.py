@@ -27,7 +27,7 @@ import pytest
 import tomli_w
 
 from ridesim import cli
-from ridesim.bodies import fe_ritz, lumped as lumped_body
+from ridesim.bodies import fe_modes, fe_ritz, lumped as lumped_body
 from ridesim.examples import fe_frame
 from ridesim.model import builder, modal
 from ridesim.tyres import TYRES
@@ -148,7 +148,10 @@ def test_body_mass_cg_inertia_are_the_fe_models(frame, files, kind):
         d = xi - cg
         inertia += r @ np.diag(model.body_inertia[i]) @ r.T + mi * (d @ d * np.eye(3) - np.outer(d, d))
     m_fe, cg_fe, i_fe = frame.rigid()
-    assert abs(m.sum() / m_fe - 1) < 0.005
+    # the body alone gives up the powertrain, which hangs on its mounts in the car (the frame's
+    # masses are the whole body, as body.mass_kg is): it and the bodies together are the frame
+    m_all, cg, inertia = fe_modes.with_powertrain(m.sum(), cg, inertia, v.powertrain)
+    assert abs(m_all / m_fe - 1) < 0.005
     assert np.linalg.norm(cg - cg_fe) < 0.005 * np.linalg.norm(cg_fe)
     assert np.abs(inertia - i_fe).max() < 0.005 * np.abs(i_fe).max()
     assert np.allclose(np.diag(inertia), np.diag(i_fe), rtol=0.005)
@@ -332,8 +335,8 @@ def test_bad_settings_are_refused(frame, tmp_path, capsys):
     freq[-1] = 400.0  # above 0.25 / 0.8 ms = 312 Hz (the ring's step), below 0.25 / 0.5 ms = 500 Hz
     line = _bad(tmp_path, frame, capsys, flex={"max_hz": 450.0}, freq_hz=freq)
     assert f"mode {N_FILE_MODES} at 400 Hz is above 312 Hz" in line and "0.8 ms time step" in line
-    text = fe_frame.fe_vehicle_text(frame, "body.npz", max_hz=MAX_HZ).replace("mass_kg = 1027.0", "mass_kg = 1200.0")
-    assert "body.mass_kg: found 1200 kg" in _bad(tmp_path, frame, capsys, text=text)
+    text = fe_frame.fe_vehicle_text(frame, "body.npz", max_hz=MAX_HZ).replace("mass_kg = 1027.0", "mass_kg = 1500.0")
+    assert "body.mass_kg: found 1500 kg" in _bad(tmp_path, frame, capsys, text=text)
 
 
 def test_bad_nastran_input_is_refused(frame, files, tmp_path, capsys):

@@ -138,7 +138,7 @@ def test_the_car_weighs_and_balances_as_without_a_powertrain(builtin, car):
     np.testing.assert_allclose(c1, c0, atol=1e-9)
     np.testing.assert_allclose(i1, i0, atol=1e-7 * np.abs(i0).max())
     # the body's free-free modes (the structure without its powertrain) are still Table 14's
-    np.testing.assert_allclose([x.model_hz for x in modal.body_modes(builtin)], TABLE14_TEST_HZ, rtol=1e-6)
+    np.testing.assert_allclose([x.model_hz for x in modal.modes(builtin)], TABLE14_TEST_HZ, rtol=1e-6)
 
 
 def test_the_design_position_is_at_rest_on_the_mounts(builtin):

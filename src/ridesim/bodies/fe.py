@@ -118,8 +118,8 @@ class FESource(BodySource):
         return FEFlex(**out)
 
     def rigid(self, vehicle: Vehicle):
-        m, cg, inertia = fe_modes.with_powertrain(*fe_modes.rigid_properties(fe_modes.read(vehicle.body.flex)),
-                                                  getattr(vehicle, "powertrain", None))
+        m, cg, inertia = fe_modes.body_of(fe_modes.read(vehicle.body.flex), vehicle.body,
+                                          getattr(vehicle, "powertrain", None), vehicle.origin)
         return m, np.asarray(cg, float) / MM, inertia
 
     def prepare(self, vehicle: Vehicle, models: Models) -> None:

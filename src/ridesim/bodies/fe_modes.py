@@ -336,13 +336,28 @@ def rigid_properties(fe: FEModes) -> tuple[float, np.ndarray, np.ndarray]:
     return total, cg, inertia
 
 
+def body_of(fe: FEModes, body, powertrain, origin: str) -> tuple[float, np.ndarray, np.ndarray]:
+    """The whole body (kg, CG m, inertia kg m^2 about it) that an FE file stands for, checked
+    against the vehicle file's [body]. Without a powertrain: the FE masses. With one, the FE file
+    may hold the structure alone (its masses and the powertrain's are [body]'s) or the whole
+    body (its masses are [body]'s, the powertrain's among them, e.g. as CONM2s); the one that
+    agrees with [body] is taken (the powertrain then comes out of the core as on any body)."""
+    alone = rigid_properties(fe)
+    if powertrain is None:
+        check_against_body(*alone, fe.source, body, origin)
+        return alone
+    both = with_powertrain(*alone, powertrain)
+    if abs(alone[0] / body.mass_kg - 1) <= MASS_TOL:
+        check_against_body(*alone, fe.source, body, origin)
+        return alone
+    check_against_body(*both, fe.source, body, origin, "the FE masses and the powertrain")
+    return both
+
+
 def with_powertrain(m: float, cg_m: np.ndarray, inertia: np.ndarray, powertrain) -> tuple[float, np.ndarray,
                                                                                         np.ndarray]:
     """The rigid body (kg, m, kg m^2 about its CG) of an FE structure and the powertrain that hangs
-    on it (``powertrain``: None, or its mass_kg, cg_mm and 3 x 3 inertia): the body the vehicle
-    file's [body] states. An FE file holds the structure; the powertrain is a subsystem of its own."""
-    if powertrain is None:
-        return m, cg_m, inertia
+    on it (``powertrain``: its mass_kg, cg_mm and 3 x 3 inertia)."""
     mp, cp = powertrain.mass_kg, np.asarray(powertrain.cg_mm, float) * 1e-3
     total = m + mp
     cg = (m * cg_m + mp * cp) / total
@@ -374,9 +389,10 @@ def check_against_body(m: float, cg: np.ndarray, inertia: np.ndarray, source: st
 
 
 def map_points(fe: FEModes, points: dict[str, tuple[str, np.ndarray]], by_id: dict[str, int],
-               tolerance_mm: float, origin: str) -> dict[str, int]:
+               tolerance_mm: float, origin: str, optional: tuple[str, ...] = ()) -> dict[str, int]:
     """FE node index for each point (key -> (label for messages, position in m)): the node
-    named in ``by_id`` (same keys), else the nearest node within ``tolerance_mm``."""
+    named in ``by_id`` (same keys), else the nearest node within ``tolerance_mm``; a point
+    whose key starts with one of ``optional`` and has no node that near is left out."""
     out = {}
     for name, (label, p) in points.items():
         if name in by_id:
@@ -388,6 +404,8 @@ def map_points(fe: FEModes, points: dict[str, tuple[str, np.ndarray]], by_id: di
         d = np.linalg.norm(fe.xyz_m - p, axis=1)
         k = int(np.argmin(d))
         if d[k] * 1e3 > tolerance_mm:
+            if name.startswith(optional):
+                continue
             raise FEError(f"{origin}: {label} at {[round(float(c), 1) for c in p * 1e3]} mm: the nearest FE node "
                           f"({int(fe.node_id[k])}) is {d[k] * 1e3:.1f} mm away, more than node_tolerance_mm = "
                           f"{tolerance_mm:g}; expected a node near it, or name one in [body.flex.nodes]")

@@ -31,7 +31,7 @@ w dt < 2 for stability (``MAX_MODE_HZ_TIMES_DT``).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import mujoco
 import numpy as np
@@ -80,10 +80,15 @@ def plan(vehicle: Vehicle, models: Models) -> Plan:
     """Read, select and map the FE body of a vehicle (cached per process on what it depends on),
     its modes checked against the model's own time step (``models.timestep``)."""
     timestep_s = models.timestep(vehicle)
+    pt = getattr(vehicle, "powertrain", None)
     key = cache_key(body_key(vehicle), {a: vehicle.axle(a).hardpoints for a in ("front", "rear")},
-                    vehicle.sensors, vehicle.origin, timestep_s)
+                    vehicle.sensors, vehicle.origin, timestep_s, pt and pt.to_dict())
     if key not in _PLANS:
-        _PLANS[key] = _make_plan(vehicle, models.body_points(vehicle), timestep_s)
+        points = dict(models.body_points(vehicle))
+        for i, m in enumerate(pt.mounts if pt is not None else ()):  # a mount rides on the node near it
+            points[f"powertrain.{m.name}"] = (f"powertrain.mounts[{i}].position_mm ({m.name})",
+                                              np.asarray(m.position_mm, float) * MM)
+        _PLANS[key] = _make_plan(vehicle, points, timestep_s)
     return _PLANS[key]
 
 
@@ -101,10 +106,7 @@ def _make_plan(vehicle: Vehicle, points: dict[str, tuple[str, np.ndarray]], time
         raise FEError(f"{origin}: body.flex: mode {kept.mode_id[j]} at {kept.freq_hz[j]:.0f} Hz is above {top:.0f} Hz, "
                       f"more than the {timestep_s * 1e3:g} ms time step can integrate; keep fewer modes (modes or "
                       "max_hz)")
-    pt = getattr(vehicle, "powertrain", None)
-    m, cg, inertia = fe_modes.with_powertrain(*fe_modes.rigid_properties(fe), pt)
-    fe_modes.check_against_body(m, cg, inertia, fe.source, vehicle.body, origin,
-                                "the FE masses" if pt is None else "the FE masses and the powertrain")
+    m, cg, inertia = fe_modes.body_of(fe, vehicle.body, getattr(vehicle, "powertrain", None), origin)
     by_id = {f"{g}.{k}": nid for g, table in flex.nodes.items() for k, nid in table.items()}
     unknown = sorted(set(by_id) - set(points))
     if unknown:
@@ -112,7 +114,7 @@ def _make_plan(vehicle: Vehicle, points: dict[str, tuple[str, np.ndarray]], time
         allowed = sorted(k.split(".", 1)[1] for k in points if k.startswith(group + "."))
         raise FEError(f"{origin}: body.flex.nodes.{unknown[0]}: not a body-side point of that group; expected one of "
                       f"{', '.join(allowed)}")
-    point_node = fe_modes.map_points(fe, points, by_id, flex.node_tolerance_mm, origin)
+    point_node = fe_modes.map_points(fe, points, by_id, flex.node_tolerance_mm, origin, optional=("powertrain.",))
     nodes = tuple(sorted(set(point_node.values())))
     return Plan(fe, kept, point_node, nodes, m, cg, inertia)
 
@@ -170,6 +172,7 @@ class FEPart(Part):
     node_bodies: dict[int, mujoco.MjsBody] = field(default_factory=dict)
     node_axes: dict[int, np.ndarray] = field(default_factory=dict)  # FE node -> its slide axes (rows), by finish()
     coords: np.ndarray | None = None  # q = coords @ p (elastic_split), by finish()
+    chassis: Any = None  # the core body, by add()
 
     def world(self) -> None:
         """The modal DOFs ``fe_coord_<i>``: world-hung 1 kg slides along world X (added before
@@ -186,11 +189,14 @@ class FEPart(Part):
         return core_less(self.b.v, p.mass_kg, p.cg_m, p.inertia_kgm2, *point_masses(p))
 
     def host(self, key: str, pos_m: np.ndarray):
-        return self.node_bodies[self.plan.point_node[key]]
+        """The point's FE node body; the core where no FE node lies within node_tolerance_mm."""
+        k = self.plan.point_node.get(key)
+        return self.chassis if k is None else self.node_bodies[k]
 
     def add(self, ch) -> None:
         """Node bodies under the core (their slides come in ``finish``); sensor sites on theirs."""
         p = self.plan
+        self.chassis = ch
         for k in p.nodes:
             body = ch.add_body(name=p.node_name(k), pos=p.fe.xyz_m[k])
             body.explicitinertial = True

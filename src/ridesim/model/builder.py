@@ -537,9 +537,8 @@ def spring_element(axle: Axle, c: str) -> tuple[mujoco.mjtObj, str]:
 
 
 def body_points(vehicle: Vehicle) -> dict[str, tuple[str, np.ndarray]]:
-    """Body-side hardpoints of every corner, the sensors and the powertrain's mounts: key
-    ("fl.strut_top", "sensors.driver", "powertrain.engine") -> (label for messages, position in
-    m, body frame)."""
+    """Body-side hardpoints of every corner and the sensors: key ("fl.strut_top", "sensors.driver")
+    -> (label for messages, position in m, body frame)."""
     pts = {}
     for c, axle_name, sign in CORNERS:
         ax = vehicle.axle(axle_name)
@@ -549,8 +548,6 @@ def body_points(vehicle: Vehicle) -> dict[str, tuple[str, np.ndarray]]:
                                         si(mirror(ax.hardpoints[h.name], sign)))
     for s in SENSOR_POSITIONS:
         pts[f"sensors.{s}"] = (f"sensors.{s}_mm", si(vehicle.sensors[s]))
-    for i, m in enumerate(vehicle.powertrain.mounts if vehicle.powertrain is not None else ()):
-        pts[f"powertrain.{m.name}"] = (f"powertrain.mounts[{i}].position_mm ({m.name})", si(m.position_mm))
     return pts
 
 
