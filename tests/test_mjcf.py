@@ -215,6 +215,31 @@ def test_mesh_comparison_ignores_order_and_sees_a_scaled_tyre():
     assert stl_differences(bigger, data) != []
 
 
+def test_meshes_are_trimeshs_bytes():
+    """ridesim makes its visual meshes with numpy (no trimesh import at start-up): the bytes
+    trimesh.creation's torus and boxes export."""
+    import trimesh
+
+    from ridesim.model import meshes
+    from ridesim.vehicle import reader
+
+    for r, w in ((0.312, 0.205), (0.3, 0.2), (0.35, 0.26)):
+        tube = 0.5 * w
+        t = trimesh.creation.torus(major_radius=r - tube, minor_radius=tube, major_sections=48, minor_sections=16)
+        t.apply_transform(trimesh.transformations.rotation_matrix(np.pi / 2, [1, 0, 0]))
+        assert meshes.tyre(r, w)[1] == t.export(file_type="stl")
+    v = reader.load()
+    xf, xr = (float(v.axle(a).hardpoints["wheel_centre"][0]) for a in ("front", "rear"))
+    length, width = (xr - xf) + 1900.0, 2.0 * float(v.axle("front").hardpoints["wheel_centre"][1]) + 150.0
+    centre = np.array([(xf + xr) / 2.0 + 100.0, 0.0, 550.0])
+    boxes = []
+    for ext, off in (([length, width, 550.0], [0.0, 0.0, -220.0]), ([0.5 * length, 0.9 * width, 450.0], [150.0, 0.0, 280.0])):
+        b = trimesh.creation.box(extents=np.array(ext) / 1e3)
+        b.apply_translation((centre + off) / 1e3)
+        boxes.append(b)
+    assert meshes.body_shell(v)[1] == trimesh.util.concatenate(boxes).export(file_type="stl")
+
+
 def test_committed_mjcf_is_what_generate_writes_now(vm, tmp_path):
     """A stale mjcf/ (builder or vehicle changed, not regenerated) fails here; a MuJoCo or numpy
     release that rounds the same model differently does not (compared by meaning, not bytes)."""

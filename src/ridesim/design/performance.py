@@ -6,7 +6,7 @@ by the trapezoidal rule on the stroke grid. I = 0 means the curve is the desired
 from __future__ import annotations
 
 import numpy as np
-from scipy.integrate import trapezoid
+from numpy import trapezoid  # scipy.integrate.trapezoid's arithmetic, without importing scipy at start-up
 
 from ridesim.errors import UserError
 from ridesim.vehicle.reader import Axle

@@ -21,7 +21,7 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from scipy.fft import irfft, next_fast_len, rfft, rfftfreq
+from numpy.fft import irfft, rfft, rfftfreq  # pocketfft, as scipy.fft's: the same numbers, without importing scipy
 
 __all__ = [
     "WEIGHTING_NAMES",
@@ -42,6 +42,19 @@ __all__ = [
 _UNIFORM_RTOL = 1e-6  # allowed relative spread of the sample interval
 _Q_BUTTERWORTH = 1.0 / math.sqrt(2.0)
 _INF = math.inf
+
+
+def _next_fast_len(n: int) -> int:
+    """The smallest 5-smooth number (2^a 3^b 5^c) >= n: scipy.fft.next_fast_len(n, real=True)."""
+    best, p5 = 1 << max(n - 1, 0).bit_length(), 1
+    while p5 < best:
+        p35 = p5
+        while p35 < best:
+            p2 = 1 << max(-(-n // p35) - 1, 0).bit_length()  # the least power of 2 with p2 p35 >= n
+            best = min(best, p2 * p35)
+            p35 *= 3
+        p5 *= 5
+    return best
 
 
 # ---------------------------------------------------------------------------
@@ -302,7 +315,7 @@ def apply_weighting(t, x, name: str) -> np.ndarray:
     b, a = weighting(name)
     slowest_decay = float(np.min(-np.roots(a).real))  # 1/s, all poles stable
     pad = int(math.ceil(25.0 / (slowest_decay * h)))
-    n_fft = next_fast_len(x.size + pad, real=True)
+    n_fft = _next_fast_len(x.size + pad)
     spectrum = rfft(x, n_fft) * _response(name, rfftfreq(n_fft, h))
     return irfft(spectrum, n_fft)[: x.size]
 
