@@ -17,7 +17,7 @@ import mujoco
 import numpy as np
 from mujoco import rollout
 
-from ridesim import inputs, interrupts, mjlog, notes
+from ridesim import blas, inputs, interrupts, mjlog, notes
 from ridesim.ride import metrics
 from ridesim.vehicle import bounds
 from ridesim.errors import UserError
@@ -334,7 +334,16 @@ def run_inputs(model: mujoco.MjModel, ri, speed_mps: float, mocap_pos0: np.ndarr
 
 def prepare(vehicle: Vehicle, spec: RunSpec = RunSpec(), reference: Vehicle | None = None,
             textures: bool = False) -> PreparedRun:
-    """The run's model, state and controls (``textures``: the road's and sky's, for a video)."""
+    """The run's model, state and controls (``textures``: the road's and sky's, for a video).
+
+    On one BLAS thread (blas.single_thread), as a sweep's runs are: the statics' and the bushing
+    fit's small least-squares and eigen problems took 10-30x longer on OpenBLAS's threads on 2
+    shared cores (the FE car's start-up: 2.0 of its 2.8 s)."""
+    with blas.single_thread():
+        return _prepare(vehicle, spec, reference, textures)
+
+
+def _prepare(vehicle: Vehicle, spec: RunSpec, reference: Vehicle | None, textures: bool) -> PreparedRun:
     mjlog.install()  # MuJoCo's warnings to us, in every process (no MUJOCO_LOG.TXT in the user's folder)
     vehicle = spec.vehicle(vehicle)
     spec = _bushing_step(spec.resolved(vehicle), vehicle)

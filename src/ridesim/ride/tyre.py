@@ -134,20 +134,44 @@ def _cam_heights(dx, h, a, b, c, offset):
     if k.size:
         pad_lo, pad_hi = max(0, -k.min()), max(0, k.max())
         padded = np.pad(h, (pad_lo, pad_hi), mode="edge")
-        for k_j, g_j in zip(k, g):
-            np.maximum(w, padded[pad_lo + k_j:pad_lo + k_j + n] - g_j, out=w)
+        near = _near_relief(h, min(k.min(), math.floor(offset / dx)) - 1, max(k.max(), math.ceil(offset / dx)) + 1)
+        if near.size < n // 8:  # a cam on a level stretch (every grid point it reaches at one height) is at it
+            seen = pad_lo + near
+            for k_j, g_j in zip(k, g):
+                w[near] = np.maximum(w[near], padded[seen + k_j] - g_j)
+        else:
+            for k_j, g_j in zip(k, g):
+                np.maximum(w, padded[pad_lo + k_j:pad_lo + k_j + n] - g_j, out=w)
     if c > 1.0:
         # Interior maximum on segment j (slope s): g'(u*) = s, reached by the one cam position
         # i whose segment window [(j - i) dx - offset, (j - i + 1) dx - offset] contains u*.
         slope = np.diff(h) / dx
-        u_star = _tangent_offset(slope, a, b, c)
+        tilted = np.flatnonzero(slope)
+        if tilted.size < n // 8:  # level segments: u* = 0 and g(u*) = 0, exactly
+            u_star, touch = np.zeros(n - 1), np.zeros(n - 1)
+            u_star[tilted] = _tangent_offset(slope[tilted], a, b, c)
+            touch[tilted] = _contour(u_star[tilted], a, b, c)
+        else:
+            u_star = _tangent_offset(slope, a, b, c)
+            touch = _contour(u_star, a, b, c)
         j = np.arange(n - 1)
         i = np.floor(j - (u_star + offset) / dx).astype(int) + 1
         u_lo = (j - i) * dx - offset
         valid = (i >= 0) & (i < n) & (u_star >= u_lo) & (u_star <= u_lo + dx)
-        candidate = h[:-1] + slope * (u_star - u_lo) - _contour(u_star, a, b, c)
+        candidate = h[:-1] + slope * (u_star - u_lo) - touch
         np.maximum.at(w, i[valid], candidate[valid])
     return w
+
+
+def _near_relief(h: np.ndarray, k_lo: int, k_hi: int) -> np.ndarray:
+    """Grid points i whose reach i + k_lo .. i + k_hi (clamped to the grid) holds two different
+    heights; elsewhere every candidate of a cam is at most the one height, which the point
+    below it already has (so the cam's lowest point is at that height, exactly)."""
+    n = h.size
+    changes = np.concatenate([[0], np.cumsum(h[1:] != h[:-1])])  # height changes on segments 0 .. i - 1
+    i = np.arange(n)
+    lo, hi = np.clip(i + k_lo, 0, n - 1), np.clip(i + k_hi, 0, n - 1)
+    return np.flatnonzero(changes[hi] > changes[lo])
 
 
 def elliptical_cam_height(x, h, a: float, b: float, c_exp: float = 2.0, offset: float = 0.0) -> np.ndarray:
