@@ -233,7 +233,8 @@ def test_meshes_are_trimeshs_bytes():
     length, width = (xr - xf) + 1900.0, 2.0 * float(v.axle("front").hardpoints["wheel_centre"][1]) + 150.0
     centre = np.array([(xf + xr) / 2.0 + 100.0, 0.0, 550.0])
     boxes = []
-    for ext, off in (([length, width, 550.0], [0.0, 0.0, -220.0]), ([0.5 * length, 0.9 * width, 450.0], [150.0, 0.0, 280.0])):
+    for ext, off in (([length, width, 550.0], [0.0, 0.0, -220.0]),
+                     ([0.5 * length, 0.9 * width, 450.0], [150.0, 0.0, 280.0])):
         b = trimesh.creation.box(extents=np.array(ext) / 1e3)
         b.apply_translation((centre + off) / 1e3)
         boxes.append(b)

@@ -8,11 +8,11 @@ compile (MjSpec.compile, every call), statics (statics.solve: the Newton solve),
 (bushing_step.fit), prepare other (the rest of ride.prepare: road input, controls, state),
 stepping (ride.execute), postprocess (ride.postprocess), metrics/outputs (the rest of the command:
 ISO 2631 metrics, the JSON, the saved .npz), exit (the interpreter's teardown), and the
-launch-to-exit total; each as wall and CPU time (a shared machine's load moves CPU time least). Each is timed by wrapping
-that function in the child; a function a tree does not have counts 0.
+launch-to-exit total; each as wall and CPU time (a shared machine's load moves CPU time least).
+Each is timed by wrapping that function in the child; a function a tree does not have counts 0.
 
 Usage: python tools/bench_phases.py [--tree NAME=SRC_DIR ...] [--repeats 3] [--duration 20]
-       [--vehicle FILE] [--json-out phases.json]
+       [--vehicle FILE] [--bytecode] [--json-out phases.json]
 (default tree: this checkout's src). Compare a commit: git archive <commit> src | tar -x -C /tmp/old,
 then --tree before=/tmp/old/src --tree after=src.
 """
@@ -75,12 +75,16 @@ with open(sys.argv[2], "w") as fh:
 """
 
 
-def one_run(src: str, argv: list[str]) -> dict[str, dict[str, float]]:
+def one_run(src: str, argv: list[str], bytecode: bool = False) -> dict[str, dict[str, float]]:
     """One fresh-process run of ``ridesim simulate`` from ``src``: its phases (s), wall and CPU
     (the CPU figures are what a loaded machine moves least; "total" CPU: the whole process's)."""
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "phases.json"
         env = dict(os.environ, PYTHONPATH=str(src))
+        if bytecode:  # as an installed package runs: modules from their cached .pyc
+            env.pop("PYTHONDONTWRITEBYTECODE", None)
+        else:
+            env["PYTHONDONTWRITEBYTECODE"] = "1"
         cmd = [sys.executable, "-c", CHILD, json.dumps(WRAPPED), str(out), "simulate", *argv,
                "-o", str(Path(tmp) / "run.npz")]
         t_launch, p0, u0 = time.time(), time.perf_counter(), os.times()
@@ -113,25 +117,35 @@ def main() -> None:
     ap.add_argument("--duration", type=float, default=20.0)
     ap.add_argument("--vehicle", help="a vehicle file (default: the built-in car)")
     ap.add_argument("--json-out", default="phases.json")
+    ap.add_argument("--bytecode", action="store_true",
+                    help="let Python cache compiled modules (__pycache__, as an installed package has them; a first "
+                    "run per tree writes them, not timed); default: compiled from source each run "
+                    "(PYTHONDONTWRITEBYTECODE=1)")
     args = ap.parse_args()
     trees = dict(t.split("=", 1) for t in (args.tree or [f"this={ROOT / 'src'}"]))
     argv = ["--duration", f"{args.duration:g}", "--json"] + (["--vehicle", args.vehicle] if args.vehicle else [])
     runs: dict[str, list[dict]] = {name: [] for name in trees}
+    if args.bytecode:
+        for src in trees.values():
+            one_run(src, argv, True)
     for i in range(args.repeats):
         for name, src in trees.items():  # alternated, so that the machine's load falls on each alike
             print(f"{name} {i + 1}/{args.repeats} ...", file=sys.stderr, flush=True)
-            runs[name].append(one_run(src, argv))
+            runs[name].append(one_run(src, argv, args.bytecode))
     med = {name: {kind: {p: statistics.median(r[kind][p] for r in rs) for p in PHASES} for kind in ("wall", "cpu")}
            for name, rs in runs.items()}
     names = list(trees)
-    print(f"ridesim simulate {' '.join(argv)}: medians of {args.repeats} fresh processes (s), wall | CPU")
+    print(f"ridesim simulate {' '.join(argv)}: medians of {args.repeats} fresh processes (s), wall | CPU; "
+          f"modules {'from cached bytecode' if args.bytecode else 'compiled from source'}; "
+          f"load {os.getloadavg()[0]:.1f}")
     print(f"{'phase':18}" + "".join(f"{n + ' wall':>14}{n + ' cpu':>14}" for n in names))
     for p in PHASES:
         print(f"{p:18}" + "".join(f"{med[n]['wall'][p]:14.3f}{med[n]['cpu'][p]:14.3f}" for n in names))
     print(f"{'RTF':18}" + "".join(f"{args.duration / med[n]['wall']['total']:14.1f}"
                                   f"{args.duration / med[n]['cpu']['total']:14.1f}" for n in names))
-    Path(args.json_out).write_text(json.dumps({"argv": argv, "trees": trees, "runs": runs, "median": med,
-                                               "load_end": os.getloadavg()[0]}, indent=1) + "\n")
+    res = {"argv": argv, "trees": trees, "bytecode": args.bytecode, "runs": runs, "median": med,
+           "load_end": os.getloadavg()[0]}
+    Path(args.json_out).write_text(json.dumps(res, indent=1) + "\n")
     print(f"wrote {args.json_out}", file=sys.stderr)
 
 

@@ -38,8 +38,8 @@ def torus(major_m: float, minor_m: float, major_sections: int, minor_sections: i
                                 np.tile(height, major_sections)))
     j = np.arange(minor_sections)
     jn = (j + 1) % minor_sections
-    quad = np.stack([np.stack([j, j + minor_sections, jn], 1), np.stack([jn, j + minor_sections, jn + minor_sections], 1)],
-                    1).reshape(-1, 3)
+    ahead = j + minor_sections  # the same vertex on the next ring
+    quad = np.stack([np.stack([j, ahead, jn], 1), np.stack([jn, ahead, jn + minor_sections], 1)], 1).reshape(-1, 3)
     faces = (quad[None] + (np.arange(major_sections) * minor_sections)[:, None, None]).reshape(-1, 3) % len(vertices)
     return vertices, faces
 
