@@ -1,7 +1,8 @@
 """The documentation runs: README's `python -c "import ridesim; ..."` lines and docs/examples/*.py.
 
-Each README example must exit 0 and print as many lines as the output shown under it (the
-figures themselves change with the model; the shape of what is printed does not).
+Each README example must exit 0 and print what the README shows under it: the same words, and
+every number within README_RTOL (relative) or README_ATOL of the one shown, so a figure the
+README quotes is regenerated whenever the model moves it.
 """
 from __future__ import annotations
 
@@ -11,6 +12,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -18,6 +20,8 @@ README = (ROOT / "README.md").read_text()
 EXAMPLES = sorted((ROOT / "docs" / "examples").glob("*.py"))
 # a ```bash block holding one `python -c "..."` line, then the ``` block of what it prints
 _PY_C = re.compile(r'```bash\npython -c "(import ridesim;[^\n]*)"\n```\n\n```\n(.*?)```', re.S)
+_NUMBER = re.compile(r"[-+]?\d+\.?\d*(?:[eE][-+]?\d+)?")
+README_RTOL, README_ATOL = 0.005, 1e-4  # the README prints 4 decimals; runs repeat to ~1e-9 across machines
 
 
 def _env():
@@ -44,6 +48,9 @@ def test_readme_python_example_runs(code, shown, tmp_path):
                        timeout=300)
     assert r.returncode == 0, r.stderr
     assert len(r.stdout.strip().splitlines()) == len(shown.strip().splitlines()), (r.stdout, shown)
+    assert _NUMBER.sub("#", r.stdout).split() == _NUMBER.sub("#", shown).split(), (r.stdout, shown)
+    got, want = (np.array([float(x) for x in _NUMBER.findall(t)]) for t in (r.stdout, shown))
+    np.testing.assert_allclose(got, want, rtol=README_RTOL, atol=README_ATOL, err_msg=r.stdout)
     assert list(tmp_path.iterdir()) == []  # an example leaves no files behind
 
 
