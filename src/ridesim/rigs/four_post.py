@@ -40,7 +40,7 @@ and the run goes on with the tyre in the air; the linear model then no longer ho
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
@@ -66,6 +66,11 @@ class RigSpec(ride.RunSpec):
     speed_kph: float = 0.0
     signal: signals.PostSignal | None = field(default=None, compare=False, repr=False)
     bounds = {**ride.RUN_BOUNDS, "speed_kph": (0.0, 0.0)}
+
+    def as_dict(self) -> dict:
+        """The settings a run records (RunResult.spec): the signal by its label, its histories are the run's."""
+        out = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "signal"}
+        return {**out, "signal": None if self.signal is None else self.signal.label}
 
     def road_input(self, vehicle: Vehicle, t: np.ndarray) -> RoadInput:
         """Each corner's post height (m), its rate (m/s) and zero slope at the step times t (s)."""
