@@ -31,6 +31,8 @@ def test_sweep_matches_the_linear_model_at_rest(sweep):
     # the car responds: a heave resonance above 1 at the body, isolation at 20 Hz
     t = sweep.transmissibility["driver_z"][band]
     assert t.max() > 1.2 and t[-1] < 0.3
+    # the run records its settings as a saved run does (JSON): the drive by its label, not its histories
+    assert sweep.run.spec["speed_kph"] == 0.0 and sweep.run.spec["signal"].startswith("sweep 1 mm")
 
 
 def test_static_post_loads_are_the_statics_corner_loads(builtin, sweep):
