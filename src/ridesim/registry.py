@@ -8,6 +8,7 @@ the registry, so adding a subsystem is its own module plus one line in its packa
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
+from importlib import import_module
 from typing import Generic, TypeVar
 
 from ridesim.errors import UserError
@@ -24,6 +25,13 @@ class Registry(Generic[T]):
         self._items: dict[str, T] = {}
         for item in items:
             self.add(item)
+
+    @classmethod
+    def of_modules(cls, kind: str, package: str, modules: Iterable[str], attr: str) -> "Registry":
+        """The objects named ``attr`` in each of the ``modules`` of ``package``, in that order: a
+        package's registry is its one list of module names, so a new subsystem is its module
+        plus its name there (the modules import the package's base, never the package)."""
+        return cls(kind, (getattr(import_module(f"{package}.{m}"), attr) for m in modules))
 
     def add(self, item: T) -> T:
         """Register ``item`` under its ``name`` (a second object of the same name is a bug)."""

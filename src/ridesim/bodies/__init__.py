@@ -4,13 +4,12 @@
 modes are the paper's Table 14 (lumped.py); ``fe``: the user's own FE modes (fe.py). Each is
 one object (base.BodySource) that owns its keys, its rigid properties, its part of the MJCF and
 its modes; the vehicle reader, the builder, the statics and the CLI ask ``BODIES`` and never
-branch on the name. A new body source is its own module plus one entry here.
+branch on the name. A new body source is its own module plus its name in ``BODIES``' list.
 """
 from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from ridesim.bodies import fe, lumped
 from ridesim.bodies.base import BodySource, Models, ModesTable, Part
 from ridesim.registry import Registry
 
@@ -21,8 +20,8 @@ if TYPE_CHECKING:
 __all__ = ["BODIES", "DEFAULT", "BodySource", "Models", "ModesTable", "Part", "check", "of", "read"]
 
 #: Body source name (the vehicle file's ``[body.flex] source``) -> its object.
-BODIES: Registry[BodySource] = Registry("body source", (lumped.SOURCE, fe.SOURCE))
-DEFAULT = lumped.SOURCE.name  # a [body.flex] without ``source``
+BODIES: Registry[BodySource] = Registry.of_modules("body source", __name__, ("lumped", "fe"), "SOURCE")
+DEFAULT = "lumps"  # a [body.flex] without ``source``
 
 
 def of(vehicle: Vehicle) -> BodySource:

@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 
 from ridesim import schema
-from ridesim.powertrain import assembly, hydro, layout, rubber
+from ridesim.powertrain import assembly, layout
 from ridesim.powertrain.base import Mount, MountModel
 from ridesim.powertrain.layout import Powertrain
 from ridesim.registry import Registry
@@ -19,7 +19,7 @@ from ridesim.registry import Registry
 __all__ = ["MOUNTS", "Mount", "MountModel", "Powertrain", "build", "modes", "read", "sweep"]
 
 #: Mount model name -> its model.
-MOUNTS: Registry[MountModel] = Registry("mount model", (rubber.Rubber(), hydro.Hydro()))
+MOUNTS: Registry[MountModel] = Registry.of_modules("mount model", __name__, ("rubber", "hydro"), "MODEL")
 
 
 def read(rd: schema.Reader, doc: Any) -> Powertrain | None:

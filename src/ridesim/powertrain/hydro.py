@@ -120,3 +120,6 @@ class Hydro(MountModel):
     def settle_s(self, mount: Mount) -> float:
         p = mount.params
         return 5.0 / max(p.damping_ratio * 2.0 * np.pi * p.resonance_hz, 1e-3)
+
+
+MODEL = Hydro()

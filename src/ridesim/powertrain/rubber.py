@@ -105,3 +105,6 @@ class Rubber(MountModel):
 
     def settle_s(self, mount: Mount) -> float:
         return 5.0 * max((tau for chain in mount.params.chains for _, tau in chain), default=0.0)
+
+
+MODEL = Rubber()
