@@ -442,8 +442,8 @@ def _dof_groups(model: mujoco.MjModel) -> dict[str, np.ndarray]:
             continue
         if seat.position_of(name):  # a seat and its occupant (ridesim.seats)
             groups[f"seat_{seat.position_of(name)}"].append(i)
-        elif name == "powertrain" or name.startswith("mount_"):  # its joints, its mounts' inner states
-            groups.setdefault(f"pt_{model.joint(model.dof_jntid[i]).name}" if name == "powertrain" else "pt_mounts",
+        elif powertrain.owns(name):  # its joints, its mounts' inner states
+            groups.setdefault(f"pt_{model.joint(model.dof_jntid[i]).name}" if name == powertrain.BODY else "pt_mounts",
                               []).append(i)
         elif name.startswith("lump_"):
             groups["body_flex"].append(i)

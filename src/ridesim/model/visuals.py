@@ -23,6 +23,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from ridesim import powertrain
 from ridesim.errors import UserError
 from ridesim.seats import layout as seat
 from ridesim.vehicle.reader import si
@@ -314,10 +315,18 @@ def _geom(body, **kw):
     return body.add_geom(contype=0, conaffinity=0, group=1, **kw)
 
 
+def body_point_ids(model) -> np.ndarray:
+    """Ids of the body's points in a compiled car: the chassis's direct child bodies (its lumps or
+    FE nodes) but the powertrain's (its rigid body and its mounts' internal states, at the core's origin)."""
+    ch = model.body("chassis").id
+    return np.array([b for b in range(model.nbody) if b != ch and model.body_parentid[b] == ch
+                     and not powertrain.owns(model.body(b).name)], dtype=int)
+
+
 def _body_points_mm(spec) -> np.ndarray:
-    """Positions (mm) of the chassis's direct child bodies: the body's lumps or FE nodes."""
-    ch = spec.body("chassis")
-    return np.array([1e3 * np.asarray(b.pos) for b in ch.bodies]) if ch.bodies else np.zeros((0, 3))
+    """Positions (mm) of the body's points in a spec (as ``body_point_ids``)."""
+    pts = [1e3 * np.asarray(b.pos) for b in spec.body("chassis").bodies if not powertrain.owns(b.name)]
+    return np.array(pts) if pts else np.zeros((0, 3))
 
 
 def dress(spec, vehicle, road=None, u_range: tuple[float, float] = (-6.0, 40.0)) -> None:

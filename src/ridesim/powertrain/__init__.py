@@ -13,10 +13,11 @@ import numpy as np
 from ridesim import schema
 from ridesim.powertrain import assembly, hydro, layout, rubber
 from ridesim.powertrain.base import Mount, MountModel
+from ridesim.powertrain.assembly import owns
 from ridesim.powertrain.layout import Powertrain
 from ridesim.registry import Registry
 
-__all__ = ["MOUNTS", "Mount", "MountModel", "Powertrain", "build", "modes", "read", "sweep"]
+__all__ = ["MOUNTS", "Mount", "MountModel", "Powertrain", "build", "modes", "owns", "read", "sweep"]
 
 #: Mount model name -> its model.
 MOUNTS: Registry[MountModel] = Registry("mount model", (rubber.Rubber(), hydro.Hydro()))

@@ -13,10 +13,11 @@ import mujoco
 import numpy as np
 
 from ridesim.errors import UserError
-from ridesim.powertrain.base import Mount, MountModel
+from ridesim.powertrain.base import INTERNAL_PREFIX, Mount, MountModel
 from ridesim.powertrain.layout import Powertrain, rigid_modes, static_deflection, transform
 from ridesim.registry import Registry
 
+BODY = "powertrain"  # its rigid body, under the core
 JOINTS = ("powertrain_x", "powertrain_y", "powertrain_z", "powertrain_rx", "powertrain_ry", "powertrain_rz")
 RIG_AMPLITUDE_M = 1e-4  # each sine of the rig's drive
 RIG_STEPS_PER_CYCLE = 200  # at the highest frequency
@@ -25,6 +26,11 @@ RIG_FREQUENCIES_HZ = (0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.
                       16.0, 18.0, 20.0, 25.0, 30.0, 35.0, 40.0, 45.0, 50.0)
 RIG_MAX_SETTLE_S = 20.0
 FD_STEP = 1e-6  # m or rad: the central difference of the mounts' forces
+
+
+def owns(body_name: str) -> bool:
+    """Whether a car's body of this name is the powertrain's: its rigid body or a mount's internal state."""
+    return body_name == BODY or body_name.startswith(INTERNAL_PREFIX)
 
 
 def _inertia6(m: np.ndarray) -> list[float]:
@@ -60,7 +66,7 @@ def add(spec: mujoco.MjSpec, ch, pt: Powertrain, models: Registry[MountModel], h
     """Body ``powertrain`` under the core ``ch`` and every mount; ``host(key, pos_m)``: the body
     under the core (at its design position) that the mount's body point is fixed to."""
     cg = np.asarray(pt.cg_mm, float) * 1e-3
-    body = ch.add_body(name="powertrain", pos=cg)
+    body = ch.add_body(name=BODY, pos=cg)
     body.explicitinertial = True
     body.mass, body.ipos, body.fullinertia = pt.mass_kg, [0.0, 0.0, 0.0], _inertia6(pt.inertia)
     for k, name in enumerate(JOINTS):
@@ -85,7 +91,7 @@ def add(spec: mujoco.MjSpec, ch, pt: Powertrain, models: Registry[MountModel], h
             for name, d in moves:
                 terms[name] = terms.get(name, 0.0) - float(axis @ d)
             models[mount.model].add_axis(spec, ch, mount, a, terms, float(static[a]))
-    nodes = [c for c in ch.bodies if c.name.startswith("mount_")]  # internal states' bodies, at the core's origin
+    nodes = [c for c in ch.bodies if c.name.startswith(INTERNAL_PREFIX)]  # internal states' bodies, at the core's origin
     take_out(ch, sum(c.mass for c in nodes), np.zeros(3), sum(np.diag(c.inertia) for c in nodes), "")
 
 
@@ -111,7 +117,7 @@ def modes(model: mujoco.MjModel) -> list[dict]:
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
     pt = [int(model.jnt_dofadr[model.joint(n).id]) for n in JOINTS]
-    inner = [int(model.jnt_dofadr[j]) for j in range(model.njnt) if model.joint(j).name.startswith("mount_")]
+    inner = [int(model.jnt_dofadr[j]) for j in range(model.njnt) if model.joint(j).name.startswith(INTERNAL_PREFIX)]
     dofs = pt + inner
     qadr = {int(model.jnt_dofadr[j]): int(model.jnt_qposadr[j]) for j in range(model.njnt)}
     k = np.zeros((len(dofs), len(dofs)))

@@ -20,6 +20,7 @@ from scipy.spatial.transform import Rotation
 from ridesim import schema
 
 AXES = "xyz"
+INTERNAL_PREFIX = "mount_"  # every mount tendon's, internal state's body's and joint's name starts so
 NODE_ARMATURE_KG = 1e-6  # a massless node's inertia (its damper is implicit in MuJoCo's step)
 NODE_BODY_KG = 1e-6  # the body that carries an internal joint (MuJoCo needs a mass; 1e-6 kg)
 
@@ -83,7 +84,7 @@ class MountModel:
 
 
 def tag(mount: Mount, axis: int) -> str:
-    return f"mount_{mount.name}_{AXES[axis]}"
+    return f"{INTERNAL_PREFIX}{mount.name}_{AXES[axis]}"
 
 
 def spring(spec: mujoco.MjSpec, name: str, terms: dict[str, float], k: float, c: float = 0.0,

@@ -355,7 +355,7 @@ def scene(vehicle, run_spec, times: np.ndarray, label: str, exaggerate: float = 
 class BodyDeformation:
     """Draws the shell bent by ``factor`` x the body's elastic deflection (for the picture only).
 
-    The body's points are the chassis's direct child bodies (its lumps or FE nodes); each
+    The body's points are its lumps or FE nodes (``visuals.body_point_ids``); each
     shell vertex moves by an inverse-distance-squared blend of the nearest 8's displacement relative
     to the chassis (body frame) from where they are at rest (``set_rest``: the settled
     start, so the static sag is not exaggerated), times ``factor``. Uploaded per frame.
@@ -370,9 +370,7 @@ class BodyDeformation:
         from ridesim.model import visuals
 
         self.mujoco, self.model, self.context, self.factor = mujoco, model, context, factor
-        ch = model.body("chassis").id
-        self.points = np.flatnonzero(model.body_parentid == ch)
-        self.points = self.points[self.points != ch]
+        self.points = visuals.body_point_ids(model)
         self.rest = model.body_pos[self.points].copy()  # design; set_rest: the settled state
         self.meshes = []
         if factor == 1.0 or not len(self.points):
