@@ -6,6 +6,7 @@ hand estimates and the analytic road filter below assume.
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -75,19 +76,37 @@ def test_body_and_wheel_hop_modes_match_a_hand_half_car(rigid_builtin, modes40):
     assert {"wheel hop front (anti-phase)", "wheel hop rear (anti-phase)"} <= set(found)
 
 
-def test_body_flexible_modes_sit_just_below_the_free_free_ones(rigid_builtin, modes40):
+def test_body_flexible_modes_sit_just_below_the_free_free_ones(rigid_builtin):
     """The attached suspension lowers each body mode a little: the mounts carry suspension
     mass that moves with them (strut rods, arms, carriers through the links) while the
     springs to wheels that stay nearly still add little stiffness. The seated occupants
     (ridesim.seats, ~4 Hz) are driven far above their resonance, a small negative apparent mass
-    that lifts a mode by up to a few tenths of a percent (mode 2: +0.28 %)."""
-    free = [m.model_hz for m in modal.modes(rigid_builtin)]
-    car = [m for m in modes40 if m.name.startswith("body flexible mode")]
+    that lifts a mode by up to a few tenths of a percent (mode 4: +0.26 %). On the car without its
+    powertrain (the engine a 140 kg lump of the body, in the free-free body too; with it: the next test)."""
+    bare = replace(rigid_builtin, powertrain=None)
+    free = [m.model_hz for m in modal.modes(bare)]
+    lm = linear.prepare(bare, ride.RunSpec(duration_s=0.5, settle_s=0.0, tyre=TYRE))
+    car = [m for m in linear.modes(lm) if m.name.startswith("body flexible mode")]
     assert len(car) == len(free) == 7
     for n, (m, f) in enumerate(zip(car, free), 1):
         assert m.name == f"body flexible mode {n}"
         assert -0.06 < m.hz / f - 1 < 0.005, (n, m.hz, f)
         assert m.energy["body_flex"] > 0.9
+
+
+def test_the_powertrain_on_its_mounts_lifts_the_body_modes_and_shares_the_first_torsion(modes40):
+    """The 180 kg powertrain on its mounts (its six modes 6.3-15.9 Hz with the body held) is driven
+    above them by the body modes: a negative apparent mass that lifts each (free-free, the structure
+    without it: 22.1, 24.04, 27.88, 35.42, 42.3, 47.9, 56.72 Hz), most those near its roll, and its
+    roll (15.9 Hz) and the body's first torsion (22.1 Hz) share a mode at 18.2 Hz, the torsion's
+    other part at 24.6 Hz, beside the first bending (24.04 Hz), whose shapes it mixes (measured)."""
+    car = [m for m in modes40 if m.name.startswith("body flexible mode")]
+    assert [m.name for m in car] == [f"body flexible mode {n}" for n in range(1, 8)]
+    assert [m.hz for m in car] == pytest.approx([24.04, 24.61, 30.26, 36.45, 43.01, 47.98, 55.65], rel=0.005)
+    assert all(m.energy["body_flex"] > 0.75 for m in car)  # the powertrain's share rides along (0.78 at 30.3 Hz)
+    roll = next(m for m in modes40 if m.name == "powertrain roll")
+    assert roll.hz == pytest.approx(18.22, rel=0.005)
+    assert 0.4 < roll.energy["body_flex"] < 0.5  # the torsion's share (measured 0.46; the powertrain's 0.50)
 
 
 def test_road_gains_are_the_tandem_cam_filter_with_damper_term_and_wheelbase_delay(builtin):
@@ -173,23 +192,25 @@ def _rel_err(lin, nonlin):
 
 def test_linear_ride_matrix_matches_the_nonlinear_one_and_converges_at_small_amplitude(rigid_builtin):
     """A reduced DP set (the full matrices of both axles run side by side in tools/bench.py): at the
-    paper's cleat the front within 3 % of each row's largest element. The rear, whose five-link
-    geometry is the more nonlinear over the cleat's strokes, differs by more (~8 %), and that is
+    paper's cleat the front within 3.3 % of each row's largest element. The rear, whose five-link
+    geometry is the more nonlinear over the cleat's strokes, differs by more (~7 %), and that is
     the nonlinearity of the 10 mm cleat, not noise: the cars stand at their exact static states
     (no settling residue), and the gap shrinks with the cleat's height, to within 3 % once the
     cleat is a quarter as high (the linear model is the small-amplitude limit). On the car with
-    rigid joints: with the built-in car's bushings the front is within 4 % (measured 3.97 %)."""
+    rigid joints: with the built-in car's bushings the front is within 10.3 % (8.9 % without its
+    powertrain), 1.3 % at 2.5 mm (measured)."""
     builtin = rigid_builtin
     lin, nonlin = _matrices(builtin, "bar")
-    assert _rel_err(lin["front"], nonlin["front"]).max() < 0.03
     for a in DPS:
         assert lin[a].dps == nonlin[a].dps and lin[a].method == "linear"
-    rear_10 = _rel_err(lin["rear"], nonlin["rear"]).max()
+    at_10 = {a: _rel_err(lin[a], nonlin[a]).max() for a in DPS}
     lin, nonlin = _matrices(builtin, "bar:height_mm=2.5,length_mm=10")
-    rear_2_5 = _rel_err(lin["rear"], nonlin["rear"]).max()
-    assert rear_2_5 < 0.03
-    assert rear_10 > 4 * rear_2_5, (rear_10, rear_2_5)  # it scales with the amplitude: no floor of noise
-    assert rear_10 < 0.10
+    at_2_5 = {a: _rel_err(lin[a], nonlin[a]).max() for a in DPS}
+    for a in DPS:
+        assert at_2_5[a] < 0.03
+        assert at_10[a] > 4 * at_2_5[a], (a, at_10[a], at_2_5[a])  # it scales with the amplitude: no floor of noise
+    assert at_10["front"] < 0.033  # the powertrain over the front axle: 3.10 % (2.12 % without it), 0.41 % at 2.5 mm
+    assert at_10["rear"] < 0.10
 
 
 # --- the command line --------------------------------------------------------------------------
