@@ -454,7 +454,7 @@ def _fig9_section(page: Page, st, outdir: Path) -> None:
     if st.rmsi_x:
         name_x = "fig9_rmsi_x.png"
         plot_rmsi_bars(outdir / name_x, st.rmsi_x, None,
-                       title=f"Fig. 9 (ours), x direction: mean RMSI of the fore-aft acceleration, same runs; % from "
+                       title="Fig. 9 (ours), x direction: mean RMSI of the fore-aft acceleration, same runs; % from "
                        "design", ylabel="mean RMSI x (m/s^2), Eq. 10")
         page.figure(name_x, "Fig. 9 in x (the paper reports both directions): the same runs, the x column of the "
                     "saved accelerations: with the envelope tyre only the body's pitch, with the rigid ring also the "
