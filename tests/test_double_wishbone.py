@@ -251,7 +251,9 @@ def test_ift_design_matrix_matches_finite_differences(sla, cli):
 
 # --- 4. MuJoCo ---------------------------------------------------------------------------
 def _held_body(veh, preloads=None, gravity=True):
-    """The car with the body held (no free joint, no flex joints); tyres lifted off."""
+    """The car with the body held (no free joint, no flex joints); tyres lifted off. Without the
+    powertrain: its mounts end on the flex joints removed here (and a held body carries it)."""
+    veh = replace(veh, powertrain=None)
     spec, b = builder.build(veh, preloads if preloads is not None else statics.first_estimate(veh))
     spec.delete(spec.joint("chassis_free"))
     for t in [t for t in spec.tendons if t.name.startswith("body_mode_")]:
