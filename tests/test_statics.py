@@ -47,9 +47,9 @@ def test_the_car_stands_still_at_zero_stroke_and_the_tyres_carry_its_weight(car,
 
 
 def test_the_free_motions_stay_where_they_started(car, solved):
-    """Nothing resists the car's position and heading on a flat road: Newton leaves them be (the
-    heading to 1e-8 rad: 4.3e-9 with the built-in car's bushings, whose DOFs Newton solves to its
-    tolerance and which couple to the heading; the same without the bushing fit's armature)."""
+    """Nothing resists the car's position and heading on a flat road: Newton holds them (the
+    heading to 1e-9 rad: 3.4e-10 with the built-in car, the turn that its steps about horizontal
+    axes, pitch then roll, make in turn; x and y to rounding)."""
     model, data, _ = solved
     spec, _ = builder.build(car, statics.first_estimate(car), textures=False)
     m0 = spec.compile()
@@ -58,7 +58,7 @@ def test_the_free_motions_stay_where_they_started(car, solved):
     np.testing.assert_allclose(data.qpos[:2], start.qpos[:2], atol=1e-9)  # x, y
     heading = [np.arctan2(d.xmat[model.body("chassis").id][3], d.xmat[model.body("chassis").id][0]) for d in
                (data, start)]
-    assert heading[0] == pytest.approx(heading[1], abs=1e-8)
+    assert heading[0] == pytest.approx(heading[1], abs=1e-9)
 
 
 @pytest.mark.usefixtures("own_caches")  # the moved car not yet solved, whatever ran before

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from ridesim import blas
 from ridesim.kinematics.linkage import AssemblyError
 from ridesim.model import builder, bushing_step, elements
 from ridesim.model.loads import StaticsError, corner_loads, unsprung_kg
@@ -28,8 +29,8 @@ STATIC_ACC_TOL = 1e-6  # m/s^2 (rad/s^2): the largest |qacc| of a static state (
 MAX_ITERATIONS = 12  # Newton iterations from one start (the built-in car: 4 from the design position)
 LINE_SEARCH_HALVINGS = 8
 FD_EPS = 1e-6  # Jacobian step: m or rad in MuJoCo's tangent space, m of spring reference length
-RCOND = 1e-9  # singular values below this (relative): the motions nothing resists (position and heading
-# on the flat road, wheel spin angles; ~1e-14 from rounding, the softest real one ~5e-5), not moved
+RCOND = 1e-9  # singular values below this (relative): the motions nothing resists (the wheel spin angles;
+# ~1e-14 from rounding, the softest real one ~5e-5), not moved; the car's position and heading are held (_Statics.held)
 SETTLE_S = 1.5  # the damped settle that gives Newton another start, up to SETTLE_ROUNDS times
 SETTLE_ROUNDS = 4
 SETTLE_DAMPING_FACTOR = 6.0  # extra damping while settling (restored afterwards)
@@ -141,6 +142,23 @@ class _Statics:
         self.stroke_adr = {c: int(model.sensor_adr[model.sensor(f"wheel_pos_{c}").id]) + 2 for c in self.corners}
         self.design_z = {c: float(si(builder.mirror(vehicle.axle(a).hardpoints["wheel_centre"], sign))[2])
                          for c, a, sign in builder.CORNERS}
+        free = model.joint("chassis_free").id
+        self.free_dof, self.free_q = int(model.jnt_dofadr[free]), int(model.jnt_qposadr[free])
+
+    def held(self, qpos: np.ndarray, n: int) -> np.ndarray:
+        """The car's position and heading on the flat road in the ``n`` unknowns' space at ``qpos``:
+        orthonormal columns x, y (the free joint's world translation) and the rotation about the
+        world's vertical (its angular DOFs are in the chassis frame: R^T e_z). Nothing resists
+        them at rest; away from rest they only turn the residual's world-frame force, and a
+        Jacobian column of finite differences holds rounding there (1e-9 of the largest with the
+        built-in car), which a least-squares step would follow."""
+        a = self.free_dof
+        rot = np.zeros(9)
+        mujoco.mju_quat2Mat(rot, qpos[self.free_q + 3:self.free_q + 7])
+        out = np.zeros((n, 3))
+        out[a, 0] = out[a + 1, 1] = 1.0
+        out[a + 3:a + 6, 2] = rot.reshape(3, 3)[2]
+        return out
 
     def set_preloads(self, f: np.ndarray) -> None:
         for c, fc in zip(self.corners, f):
@@ -191,7 +209,7 @@ class _Statics:
     def newton(self, qpos: np.ndarray) -> tuple[np.ndarray, bool]:
         """Newton's method from ``qpos`` (and the current preloads), a backtracking line search on
         |residual|; the least-squares step leaves the motions that nothing resists (the car's
-        position and heading on the flat road, the wheels' spin angles) where they are. Returns
+        position and heading on the flat road: ``held``; the wheels' spin angles) where they are. Returns
         (qpos, converged)."""
         nv = self.model.nv
         q = qpos.copy()
@@ -202,7 +220,10 @@ class _Statics:
                 return q, False
             if self.converged():
                 return q, True
-            step = np.linalg.lstsq(self.jacobian(q, f, r), -r, rcond=RCOND)[0]
+            jac = self.jacobian(q, f, r)
+            held = self.held(q, jac.shape[1])
+            jac -= (jac @ held) @ held.T  # the minimum-norm step is then orthogonal to them
+            step = np.linalg.lstsq(jac, -r, rcond=RCOND)[0]
             size, n0 = 1.0, np.linalg.norm(r)
             for _ in range(LINE_SEARCH_HALVINGS):
                 qt = q.copy()
@@ -297,7 +318,14 @@ def solved_model(vehicle: Vehicle, warm: Equilibrium | None = None, road=None,
     they do not enter the statics (the road is the tyres' control, flat here, and damping does
     nothing at rest), so the equilibrium is the flat-road one bitwise. The settle runs at the
     model's own step, its bushings fit to it (bushing_step.fit: armature has no weight, so the equilibrium does not depend on it), and the
-    model comes back without that armature."""
+    model comes back without that armature. On one BLAS thread (blas.single_thread) wherever it is
+    called, as in ride.prepare: OpenBLAS's threads sum the fit's and Newton's products (the car with
+    its powertrain: ~90 DOFs) in another order, which moved the state by 1e-12."""
+    with blas.single_thread():
+        return _solved_model(vehicle, warm, road, speed_mps, textures)
+
+
+def _solved_model(vehicle: Vehicle, warm: Equilibrium | None, road, speed_mps: float, textures: bool):
     preloads = warm.preloads if warm is not None else first_estimate(vehicle)
     spec, _ = builder.build(vehicle, preloads, road=road, speed_mps=speed_mps, textures=textures)
     model = spec.compile()
