@@ -2,7 +2,8 @@
 
 - each built-in mount on the MuJoCo rig (sine excitation, steady state) against its closed form:
   dynamic stiffness within 3 %, loss angle within 2 deg, 0.5-50 Hz; the rubber mount's fit meets
-  the ratio and angle its file asks for; the hydromount's loss angle peaks at 5-20 Hz;
+  the ratio and angle its file asks for; the hydromount's loss angle peaks at 5-20 Hz; at the
+  rigid ring's 0.8 ms step, fit to it as a run is, the rig still gives the closed form;
 - the six modes with the body held, from the compiled car, against a 6 x 6 eigen-solution typed
   in here from the vehicle file's numbers (M = diag(m, m, m, I), K = sum T^T k T);
 - the car's mass, CG and inertia with the powertrain equal those without it, Table 14 holds,
@@ -23,7 +24,10 @@ import tomli_w
 from scipy.spatial.transform import Rotation
 
 from ridesim import powertrain
+from ridesim.errors import UserError
 from ridesim.model import builder, modal
+from ridesim.powertrain import assembly
+from ridesim.tyres import TYRES
 from ridesim.vehicle import reader as vehicle
 
 TABLE14_TEST_HZ = (22.10, 24.04, 27.88, 35.42, 42.30, 47.90, 56.72)
@@ -50,6 +54,20 @@ def test_the_rig_measures_the_closed_form(sweeps):
         assert s["frequency_hz"][0] == 0.5 and s["frequency_hz"][-1] == 50.0
         assert np.max(np.abs(rig / k - 1.0)) < 0.03, name
         assert np.max(np.abs(np.array(s["rig_loss_angle_deg"]) - s["loss_angle_deg"])) < 2.0, name
+
+
+def test_the_mounts_fit_to_a_run_s_step_give_the_closed_form(builtin):
+    """At 0.8 ms: within 0.07 % and 0.04 deg measured (unfit, the step's implicit dampers put the
+    hydromount 2 % off at 12-14 Hz); a step too coarse for a fluid column is one line naming it."""
+    step = TYRES["rigid_ring"].timestep_s
+    for m in builtin.powertrain.mounts:
+        model = powertrain.MOUNTS[m.model]
+        k, rig = model.stiffness(m, 2, assembly.RIG_FREQUENCIES_HZ), assembly.rig(m, model, 2, step_s=step)
+        assert np.max(np.abs(np.abs(rig) / np.abs(k) - 1.0)) < 0.002, m.name
+        assert np.max(np.abs(np.degrees(np.angle(rig / k)))) < 0.1, m.name
+    with pytest.raises(UserError, match=r"^<b>: powertrain\.mounts \(engine_right\)\.track_damping_ns_per_m: the 20 ms "
+                                        r"step does not resolve the fluid column .* expected a step below 11\.2 ms"):
+        powertrain.fit_step(builder.build(builtin, textures=False)[0].compile(), builtin.powertrain, 0.02, "<b>")
 
 
 def test_the_hydromount_loss_angle_peaks_against_engine_bounce(sweeps, doc):

@@ -434,16 +434,19 @@ def test_cleat_run_is_physically_plausible(default_run, builtin):
     assert all(0.02 < v < 2.0 for v in rmsi.values()), rmsi
     # against a second model of the same test: the linearised car on the envelope tyre (within 2 % of
     # its nonlinear run, test_linear.py). The ring's tyre shapes the input the body gets, the body
-    # passes it on: every seat's z RMSI is the envelope car's times one factor (measured 0.887-0.899
-    # on MuJoCo 4.2), below 1 (the .tir's elliptical cams envelope the bar into a lower input than the
-    # circular ones, only partly given back by the ring's own dynamics; README, rigid ring against envelope)
+    # passes it on: every seat's z RMSI is the envelope car's times one factor (measured 0.786-0.820,
+    # mean 0.803, on MuJoCo 4.2), below 1 (the .tir's elliptical cams envelope the bar into a lower input
+    # than the circular ones, only partly given back by the ring's own dynamics; README, rigid ring against
+    # envelope). The powertrain on its mounts (modes 7-16 Hz, where the two inputs differ most) passes
+    # that band to the front and rear positions differently: -2.1 % floor to +2.1 % passenger about the
+    # mean (+-1.2 % with the powertrain rigid in the body, 2.7 % on mounts of half the rates)
     from ridesim.linear import model as linear
 
     lin, _ = linear.simulate(builtin, dataclasses.replace(prep.spec, tyre="envelope", timestep_s=None))
     ratio = {p: rmsi[p] / v for p, v in lin.rmsi_means().items()}
     mean = float(np.mean(list(ratio.values())))
-    assert 0.80 < mean < 0.95, ratio
-    assert all(abs(r / mean - 1) < 0.02 for r in ratio.values()), ratio
+    assert 0.75 < mean < 0.90, ratio
+    assert all(abs(r / mean - 1) < 0.03 for r in ratio.values()), ratio
     for c in CORNERS:
         assert res.tyre_load_n[c].min() > 0.0, (c, res.tyre_load_n[c].min())  # never airborne
     # impact timing: the front contact centre reaches the cleat's middle at (position + length/2)/v,

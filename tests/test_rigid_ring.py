@@ -183,9 +183,11 @@ def test_cleat_run_has_longitudinal_force_and_x_ride(rigid_builtin, tmp_path, cl
               "--json")
     js_env = json.loads(env.stdout)
     assert np.all(np.load(tmp_path / "e.npz")["fx_fl"] == 0.0)
-    # the longitudinal cleat force adds fore-aft ride at every position
+    # the longitudinal cleat force adds fore-aft ride at every position (measured 1.29x the envelope car's
+    # at the floor, 2.5-2.7x at the seats: the powertrain's pitch and fore-aft modes on its mounts, 7.6
+    # and 9.2 Hz, give the envelope car fore-aft ride of its own, floor 0.060 m/s^2, 0.038 without them)
     for p in js["rmsi_mean_x"]:
-        assert js["rmsi_mean_x"][p] > 1.3 * js_env["rmsi_mean_x"][p]
+        assert js["rmsi_mean_x"][p] > 1.2 * js_env["rmsi_mean_x"][p]
 
 
 # --- vehicle-file keys -------------------------------------------------------------------

@@ -16,7 +16,7 @@ from ridesim.powertrain.base import Mount, MountModel
 from ridesim.powertrain.layout import Powertrain
 from ridesim.registry import Registry
 
-__all__ = ["MOUNTS", "Mount", "MountModel", "Powertrain", "build", "modes", "read", "sweep"]
+__all__ = ["MOUNTS", "Mount", "MountModel", "Powertrain", "build", "fit_step", "modes", "read", "sweep"]
 
 #: Mount model name -> its model.
 MOUNTS: Registry[MountModel] = Registry("mount model", (rubber.Rubber(), hydro.Hydro()))
@@ -37,6 +37,13 @@ def build(b, ch) -> None:
     assembly.take_out(ch, pt.mass_kg, np.asarray(pt.cg_mm) * 1e-3, pt.inertia, b.v.origin)
     if b.with_suspension:
         assembly.add(b.spec, ch, pt, MOUNTS, b.body.host)
+
+
+def fit_step(model, pt: Powertrain, step_s: float, origin: str) -> np.ndarray:
+    """The mounts' internal states on a compiled car fit to the run's time step ``step_s`` (s):
+    the Maxwell rates in place; returns the armature to add per DOF (nv, kg: the fluid columns'
+    less their step's inertia), for the caller to add with the mass constants re-derived."""
+    return assembly.fit_step(model, [(m, MOUNTS[m.model]) for m in pt.mounts], step_s, origin)
 
 
 def modes(model) -> list[dict]:

@@ -103,6 +103,17 @@ def host_motion(host, p: np.ndarray) -> list[tuple[str, np.ndarray]]:
     return out
 
 
+def fit_step(model: mujoco.MjModel, mounts, step_s: float, origin: str) -> np.ndarray:
+    """The internal states of ``mounts`` ((Mount, MountModel) pairs) on a compiled ``model`` fit
+    to the time step ``step_s`` (MountModel.fit_step: rates in place); returns the armature to
+    add per DOF (nv; kg), which needs the mass constants re-derived (mj_setConst)."""
+    out = np.zeros(model.nv)
+    for mount, mount_model in mounts:
+        for joint, armature in mount_model.fit_step(model, mount, step_s, origin).items():
+            out[model.jnt_dofadr[model.joint(joint).id]] += armature
+    return out
+
+
 def modes(model: mujoco.MjModel) -> list[dict]:
     """The powertrain's rigid-body modes with the body held, from a compiled car: mass from
     mj_fullM, stiffness a central difference of the passive forces over the powertrain's and
@@ -135,16 +146,18 @@ def modes(model: mujoco.MjModel) -> list[dict]:
     return [{"hz": float(f), "name": name} for f, name in zip(hz, names)]
 
 
-def rig(mount: Mount, model: MountModel, axis: int = 2, freq_hz=RIG_FREQUENCIES_HZ) -> np.ndarray:
+def rig(mount: Mount, model: MountModel, axis: int = 2, freq_hz=RIG_FREQUENCIES_HZ,
+        step_s: float | None = None) -> np.ndarray:
     """The mount on a MuJoCo rig: the body side held, the powertrain side driven along ``axis``
     by a sum of sines (one at each frequency, each a multiple of RIG_BASE_HZ), the force on it
     read in steady state; per frequency the force's Fourier component over the drive's =
-    the complex dynamic stiffness (N/m). A linear element answers each sine as alone."""
+    the complex dynamic stiffness (N/m). A linear element answers each sine as alone. At the
+    step ``step_s`` (default RIG_STEPS_PER_CYCLE at the highest frequency), fit to it as in a run."""
     f = np.asarray(freq_hz, float)
     if np.any(np.abs(f / RIG_BASE_HZ - np.round(f / RIG_BASE_HZ)) > 1e-9):
         raise ValueError(f"rig frequencies must be multiples of {RIG_BASE_HZ} Hz")
     spec = mujoco.MjSpec()
-    spec.option.timestep = 1.0 / (f.max() * RIG_STEPS_PER_CYCLE)
+    spec.option.timestep = step_s if step_s is not None else 1.0 / (f.max() * RIG_STEPS_PER_CYCLE)
     spec.option.integrator = mujoco.mjtIntegrator.mjINT_EULER
     spec.option.gravity = [0.0, 0.0, 0.0]
     top = spec.worldbody.add_body(name="rig_top")
@@ -153,7 +166,9 @@ def rig(mount: Mount, model: MountModel, axis: int = 2, freq_hz=RIG_FREQUENCIES_
     top.add_joint(name="rig_top", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0.0, 0.0, 1.0])
     model.add_axis(spec, spec.worldbody, mount, axis, {"rig_top": 1.0}, 0.0)
     m = spec.compile()
+    m.dof_armature[:] += fit_step(m, [(mount, model)], m.opt.timestep, "<mount rig>")
     d = mujoco.MjData(m)
+    mujoco.mj_setConst(m, d)
     dt, period = m.opt.timestep, 1.0 / RIG_BASE_HZ
     settle = dt * np.ceil(min(model.settle_s(mount), RIG_MAX_SETTLE_S) / dt)  # then one period: whole cycles
     t = np.arange(int(round((settle + period) / dt))) * dt

@@ -7,6 +7,13 @@ An element's deflection is a linear combination of joint coordinates (``terms``:
 serves the car (powertrain joints less the body point's) and the mount rig (one slide).
 Internal states (a Maxwell node, a hydromount's fluid column) are slide joints with their
 inertia as joint armature only: they carry no mass of the car and feel no gravity.
+
+At a run's time step h an internal state's elements are fit to the step (``fit_step``):
+MuJoCo's step (implicitfast, Euler) takes a joint's damper c at the step's end velocity and
+its springs at the start position, which to first order adds c h / 2 of inertia to the
+state; on the built-in mounts that moved |K*| by up to 2 % at 0.8 ms (the hydromount, 12-14 Hz)
+and put the paper test's z RMSI at 0.8 ms 1.08 % from a 4x finer step's, over the 1 % allowed
+(docs/timestep.md; 0.81 % fit). Fit, the rig measures K* within 0.07 % at 0.8 ms.
 """
 from __future__ import annotations
 
@@ -21,7 +28,7 @@ from ridesim import schema
 
 AXES = "xyz"
 NODE_ARMATURE_KG = 1e-6  # a massless node's inertia (its damper is implicit in MuJoCo's step)
-NODE_BODY_KG = 1e-6  # the body that carries an internal joint (MuJoCo needs a mass; 1e-6 kg)
+NODE_BODY_KG = 1e-9  # the body that carries an internal joint (MuJoCo needs a mass; its weight compensated)
 
 
 @dataclass(frozen=True)
@@ -81,6 +88,13 @@ class MountModel:
         """How long the slowest internal state takes to forget where it started (s)."""
         return 0.0
 
+    def fit_step(self, model: mujoco.MjModel, mount: Mount, step_s: float, origin: str) -> dict[str, float]:
+        """Fit the compiled ``model``'s internal states of ``mount`` to the time step ``step_s``
+        (s), so that the step integrates them as their closed form: tendon rates are set in
+        place; returns the armature (kg) to add per joint name (the caller re-derives the mass
+        constants). ``origin``: the vehicle file, for an error."""
+        return {}
+
 
 def tag(mount: Mount, axis: int) -> str:
     return f"mount_{mount.name}_{AXES[axis]}"
@@ -102,10 +116,12 @@ def internal(spec: mujoco.MjSpec, host, name: str, armature: float = NODE_ARMATU
              stiffness: float = 0.0, static_m: float = 0.0) -> str:
     """An internal state: a slide ``name`` on a near-massless body under ``host``, with inertia
     ``armature`` (kg), damping to its own rest (N s/m, implicit in the step) and a spring to
-    zero (N/m, pushing as at ``static_m``). Returns the joint's name."""
-    b = host.add_body(name=name)
+    zero (N/m, pushing as at ``static_m``). Returns the joint's name. The body's weight is
+    compensated (gravcomp): else a Maxwell spring would carry it at rest (1e-10 m at 1e-6 kg),
+    and the rate a step fit gives it would move the state that the statics solved."""
+    b = host.add_body(name=name, gravcomp=1.0)
     b.explicitinertial = True
-    b.mass, b.ipos, b.inertia = NODE_BODY_KG, [0.0, 0.0, 0.0], [1e-9] * 3
+    b.mass, b.ipos, b.inertia = NODE_BODY_KG, [0.0, 0.0, 0.0], [NODE_BODY_KG * 1e-3] * 3
     j = b.add_joint(name=name, type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0.0, 0.0, 1.0], armature=armature)
     j.damping = [damping, 0.0, 0.0]
     j.stiffness = [stiffness, 0.0, 0.0]

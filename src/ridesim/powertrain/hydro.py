@@ -21,17 +21,23 @@ armature m_e (the fluid's mass is not part of the car's), joint damping c_e and 
 stiffness k_2, tied to the deflection by a fixed tendon (x - w) of stiffness k_1. Neglected: the
 fluid's inertial load from the body's own acceleration (m_f r a_body, about 1 % of the
 column's r^2 m_f at r = 100) and the decoupler (the notch above the resonance).
+At a run's step h the column's armature is m_e - c_e h / 2 (``fit_step``): the step's implicit
+damper adds c_e h / 2 of inertia (1.6 kg of the built-in mount's 45 kg at 0.8 ms: |K*| 2 % off
+at 12-14 Hz; fit, within 0.05 %).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 
+import mujoco
 import numpy as np
 
 from ridesim import schema
+from ridesim.errors import UserError
 from ridesim.powertrain.base import Mount, MountModel, internal, kelvin, spring, tag
 
 MAX_RESONANCE_HZ = 200.0  # above this the fluid column is no hydromount's track (and the step's limit)
+MAX_STEP_INERTIA = 0.5  # of the column's mass: the most the step's implicit damper may add (c_e h / 2)
 
 
 @dataclass(frozen=True)
@@ -116,6 +122,19 @@ class Hydro(MountModel):
         fluid = internal(spec, host, f"{name}_track", armature=p.effective_mass_kg,
                          damping=p.effective_damping_ns_per_m, stiffness=k2, static_m=w_static)
         spring(spec, f"{name}_chamber", {**terms, fluid: -1.0}, k1, 0.0, static_m - w_static)
+
+    def fit_step(self, model, mount: Mount, step_s: float, origin: str) -> dict[str, float]:
+        track = f"{tag(mount, 2)}_track"
+        if mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, track) < 0:  # a rig of the x or y axis
+            return {}
+        p = mount.params
+        added = 0.5 * p.effective_damping_ns_per_m * step_s  # kg
+        if added >= MAX_STEP_INERTIA * p.effective_mass_kg:
+            raise UserError(f"{origin}: powertrain.mounts ({mount.name}).track_damping_ns_per_m: the {step_s * 1e3:g} ms "
+                            f"step does not resolve the fluid column (its damper adds {added:.3g} kg to its "
+                            f"{p.effective_mass_kg:.3g} kg); expected a step below "
+                            f"{2e3 * MAX_STEP_INERTIA * p.track_mass_kg / p.track_damping_ns_per_m:.3g} ms (--timestep)")
+        return {track: -added}
 
     def settle_s(self, mount: Mount) -> float:
         p = mount.params

@@ -9,11 +9,16 @@ the Maxwell elements (spring k_j in series with a damper k_j tau_j) fitted so th
 at the two frequencies ``fit_hz`` (four equations, four unknowns k_j, tau_j > 0; the same
 ratio and angle on every axis). In MuJoCo each Maxwell element is an internal node: a
 fixed tendon (deflection - node) of stiffness k_j and the node's joint damping k_j tau_j.
+The node is massless and its damper implicit in the step, its spring explicit: a step h
+relaxes it by r = h / tau_j (forward Euler) where the element relaxes by 1 - exp(-r); at a
+run's step the tendon's rate is k_j (1 - exp(-r)) / r (``fit_step``), the damper unchanged,
+which relaxes it exactly (the rig: |K*| within 0.07 % at 0.8 ms, 0.4 % at 30 Hz unfit).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 
+import mujoco
 import numpy as np
 from scipy.optimize import least_squares
 
@@ -105,3 +110,12 @@ class Rubber(MountModel):
 
     def settle_s(self, mount: Mount) -> float:
         return 5.0 * max((tau for chain in mount.params.chains for _, tau in chain), default=0.0)
+
+    def fit_step(self, model, mount: Mount, step_s: float, origin: str) -> dict[str, float]:
+        for a, chain in enumerate(mount.params.chains):
+            for j, (k, tau) in enumerate(chain):
+                i = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_TENDON, f"{tag(mount, a)}_maxwell_{j + 1}")
+                if i >= 0:  # (a rig holds one axis)
+                    r = step_s / tau
+                    model.tendon_stiffness[i] = k * -np.expm1(-r) / r
+        return {}

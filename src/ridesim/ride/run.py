@@ -16,7 +16,7 @@ import mujoco
 import numpy as np
 from mujoco import rollout
 
-from ridesim import blas, inputs, interrupts, mjlog, notes, tyres
+from ridesim import blas, inputs, interrupts, mjlog, notes, powertrain, tyres
 from ridesim.vehicle import bounds
 from ridesim.errors import UserError
 from ridesim.model import builder, bushing_step, statics
@@ -187,6 +187,9 @@ def _run_model(vehicle: Vehicle, reference: Vehicle | None, road, speed_mps: flo
         model, eq = statics.solved_model(vehicle, warm, road=road, speed_mps=speed_mps, textures=textures)
         _EQUILIBRIA[key] = eq
     _fit_bushings(model, vehicle, eq, key, step_s)
+    if vehicle.powertrain is not None:  # its mounts' internal states fit to the step (no weight: at rest as solved)
+        bushing_step.add_armature(model, powertrain.fit_step(model, vehicle.powertrain, step_s, vehicle.origin),
+                                  np.zeros(model.ntendon))
     return model, eq
 
 
