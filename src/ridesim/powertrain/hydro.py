@@ -130,10 +130,11 @@ class Hydro(MountModel):
         p = mount.params
         added = 0.5 * p.effective_damping_ns_per_m * step_s  # kg
         if added >= MAX_STEP_INERTIA * p.effective_mass_kg:
-            raise UserError(f"{origin}: powertrain.mounts ({mount.name}).track_damping_ns_per_m: the {step_s * 1e3:g} ms "
-                            f"step does not resolve the fluid column (its damper adds {added:.3g} kg to its "
-                            f"{p.effective_mass_kg:.3g} kg); expected a step below "
-                            f"{2e3 * MAX_STEP_INERTIA * p.track_mass_kg / p.track_damping_ns_per_m:.3g} ms (--timestep)")
+            below_ms = 2e3 * MAX_STEP_INERTIA * p.track_mass_kg / p.track_damping_ns_per_m
+            raise UserError(f"{origin}: powertrain.mounts ({mount.name}).track_damping_ns_per_m: the "
+                            f"{step_s * 1e3:g} ms step does not resolve the fluid column (its damper adds "
+                            f"{added:.3g} kg to its {p.effective_mass_kg:.3g} kg); expected a step below "
+                            f"{below_ms:.3g} ms (--timestep)")
         return {track: -added}
 
     def settle_s(self, mount: Mount) -> float:
