@@ -227,3 +227,15 @@ def test_mount_and_modal_json(cli, tmp_path, car):
                                [m["hz"] for m in powertrain.modes(car)], rtol=1e-9)
     r = cli("mount", "nope", cwd=tmp_path)
     assert r.returncode == 2 and "engine_right" in r.stderr
+
+
+def test_mount_axes_are_scipys_extrinsic_xyz():
+    """The mount frame without scipy on the run's path: the same matrix as scipy's Rotation."""
+    from scipy.spatial.transform import Rotation
+
+    from ridesim.powertrain.base import euler_xyz
+
+    rng = np.random.default_rng(3)
+    for deg in rng.uniform(-360, 360, (20, 3)):
+        np.testing.assert_allclose(euler_xyz(deg), Rotation.from_euler("xyz", deg, degrees=True).as_matrix(),
+                                   atol=1e-12)

@@ -22,7 +22,6 @@ from typing import Any
 
 import mujoco
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from ridesim import schema
 
@@ -48,8 +47,9 @@ class Mount:
 
     @property
     def axes(self) -> np.ndarray:
-        """3 x 3, column a = the mount's axis a in vehicle axes."""
-        return Rotation.from_euler("xyz", self.axes_deg, degrees=True).as_matrix()
+        """3 x 3, column a = the mount's axis a in vehicle axes: extrinsic rotations about x, y
+        then z by ``axes_deg`` (scipy's ``Rotation.from_euler("xyz", axes_deg, degrees=True)``)."""
+        return euler_xyz(self.axes_deg)
 
     def to_dict(self) -> dict[str, Any]:
         out = {"name": self.name, "model": self.model, "position_mm": list(self.position_mm),
@@ -57,6 +57,15 @@ class Mount:
                "damping_ns_per_m": self.damping_ns_per_m}
         out.update({k: list(v) if isinstance(v, tuple) else v for k, v in self.params.to_dict().items()})
         return out
+
+
+def euler_xyz(deg) -> np.ndarray:
+    """The matrix of extrinsic rotations about x, y, then z by ``deg`` (degrees): Rz Ry Rx."""
+    a, b, c = np.radians(np.asarray(deg, float))
+    rx = np.array([[1.0, 0.0, 0.0], [0.0, np.cos(a), -np.sin(a)], [0.0, np.sin(a), np.cos(a)]])
+    ry = np.array([[np.cos(b), 0.0, np.sin(b)], [0.0, 1.0, 0.0], [-np.sin(b), 0.0, np.cos(b)]])
+    rz = np.array([[np.cos(c), -np.sin(c), 0.0], [np.sin(c), np.cos(c), 0.0], [0.0, 0.0, 1.0]])
+    return rz @ ry @ rx
 
 
 class MountModel:

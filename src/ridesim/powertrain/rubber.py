@@ -20,7 +20,6 @@ from dataclasses import dataclass
 
 import mujoco
 import numpy as np
-from scipy.optimize import least_squares
 
 from ridesim import schema
 from ridesim.powertrain.base import Mount, MountModel, internal, kelvin, spring, tag
@@ -58,16 +57,37 @@ def fit_chain(k0: float, c: float, fit_hz, ratio, loss_deg) -> tuple[tuple[float
     best = None
     for spread in (1.0, 0.3, 3.0, 0.1, 10.0):  # relaxation times about the two fit frequencies
         p0 = [np.log(0.2), np.log(spread / (2 * np.pi * f[0])), np.log(0.2), np.log(spread / (2 * np.pi * f[1]))]
-        sol = least_squares(misfit, p0, xtol=1e-14, ftol=1e-14, gtol=1e-14, max_nfev=2000)
-        if best is None or sol.cost < best.cost:
+        sol = _levenberg_marquardt(misfit, np.array(p0))
+        if best is None or sol[1] @ sol[1] < best[1] @ best[1]:
             best = sol
-        if np.max(np.abs(sol.fun)) < FIT_TOLERANCE:
+        if np.max(np.abs(sol[1])) < FIT_TOLERANCE:
             break
-    if np.max(np.abs(best.fun)) >= FIT_TOLERANCE:
+    if np.max(np.abs(best[1])) >= FIT_TOLERANCE:
         return None
-    p = best.x
+    p = best[0]
     return tuple(sorted(((float(np.exp(p[0]) * k0), float(np.exp(p[1]))),
                         (float(np.exp(p[2]) * k0), float(np.exp(p[3])))), key=lambda e: e[1]))
+
+
+def _levenberg_marquardt(fun, p: np.ndarray, iterations: int = 200) -> tuple[np.ndarray, np.ndarray]:
+    """A least-squares root of ``fun`` from ``p`` (Levenberg-Marquardt, central-difference
+    Jacobian): (p, fun(p)). numpy only, so reading a vehicle file does not import scipy."""
+    r, lam = fun(p), 1e-3
+    for _ in range(iterations):
+        if np.max(np.abs(r)) < 1e-14:
+            break
+        jac = np.column_stack([(fun(p + h) - fun(p - h)) / 2e-7 for h in 1e-7 * np.eye(p.size)])
+        a, g = jac.T @ jac, jac.T @ r
+        while lam < 1e12:
+            step = np.linalg.solve(a + lam * np.diag(np.diag(a) + 1e-30), -g)
+            trial = fun(p + step)
+            if trial @ trial < r @ r:
+                p, r, lam = p + step, trial, max(lam / 10.0, 1e-15)
+                break
+            lam *= 10.0
+        else:
+            break
+    return p, r
 
 
 class Rubber(MountModel):
