@@ -121,11 +121,13 @@ def test_committed_mjcf_loads_in_stock_mujoco():
 
 # MjSpec.to_xml writes 6 significant digits, so one rounding of the last digit is up to 1e-5
 # relative: a new MuJoCo or numpy that rounds differently (the 1e-12 noise of a settled keyframe,
-# -5.38828e-12 against -1.70025e-12) stays inside RTOL and ATOL (1e-9 in SI: a nanometre, a
-# nano-newton), while a real change does not (a hardpoint moved 0.1 mm is >= 3e-5 of any coordinate
-# of a car 5 m long, and 1e-4 m absolute, test_mjcf_comparison_sees_a_hardpoint_moved_0p1mm).
+# -5.38828e-12 against -1.70025e-12; the settled x, y and heading, which nothing resists, to the
+# rounding of the statics' finite differences: 3e-9 m with the powertrain's DOFs) stays inside RTOL
+# and ATOL (1e-7 in SI: a tenth of a micron), while a real change does not (a hardpoint moved 0.1 mm
+# is >= 3e-5 of any coordinate of a car 5 m long, and 1e-4 m absolute,
+# test_mjcf_comparison_sees_a_hardpoint_moved_0p1mm).
 MJCF_RTOL = 1e-5
-MJCF_ATOL = 1e-9
+MJCF_ATOL = 1e-7
 STL_ATOL_M = 1e-6  # binary STL stores float32: 6e-8 m of resolution at 1 m; a micron is a real change
 
 

@@ -47,18 +47,20 @@ def test_the_car_stands_still_at_zero_stroke_and_the_tyres_carry_its_weight(car,
 
 
 def test_the_free_motions_stay_where_they_started(car, solved):
-    """Nothing resists the car's position and heading on a flat road: Newton holds them (the
-    heading to 1e-9 rad: 3.4e-10 with the built-in car, the turn that its steps about horizontal
-    axes, pitch then roll, make in turn; x and y to rounding)."""
+    """Nothing resists the car's position and heading on a flat road: Newton's minimum-norm steps
+    leave them be, to the rounding their finite-difference columns hold (1e-9 of the largest
+    column): with the powertrain's DOFs the built-in car drifts 4e-9 m in x and 1.3e-8 rad in
+    heading, so 1e-8 m and 5e-8 rad; holding them outright kept a car on MF 6.1 rings from its
+    equilibrium (test_tir_formats' mm twin)."""
     model, data, _ = solved
     spec, _ = builder.build(car, statics.first_estimate(car), textures=False)
     m0 = spec.compile()
     start = mujoco.MjData(m0)
     mujoco.mj_forward(m0, start)
-    np.testing.assert_allclose(data.qpos[:2], start.qpos[:2], atol=1e-9)  # x, y
+    np.testing.assert_allclose(data.qpos[:2], start.qpos[:2], atol=1e-8)  # x, y
     heading = [np.arctan2(d.xmat[model.body("chassis").id][3], d.xmat[model.body("chassis").id][0]) for d in
                (data, start)]
-    assert heading[0] == pytest.approx(heading[1], abs=1e-9)
+    assert heading[0] == pytest.approx(heading[1], abs=5e-8)
 
 
 @pytest.mark.usefixtures("own_caches")  # the moved car not yet solved, whatever ran before

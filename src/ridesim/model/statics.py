@@ -142,23 +142,6 @@ class _Statics:
         self.stroke_adr = {c: int(model.sensor_adr[model.sensor(f"wheel_pos_{c}").id]) + 2 for c in self.corners}
         self.design_z = {c: float(si(builder.mirror(vehicle.axle(a).hardpoints["wheel_centre"], sign))[2])
                          for c, a, sign in builder.CORNERS}
-        free = model.joint("chassis_free").id
-        self.free_dof, self.free_q = int(model.jnt_dofadr[free]), int(model.jnt_qposadr[free])
-
-    def held(self, qpos: np.ndarray, n: int) -> np.ndarray:
-        """The car's position and heading on the flat road in the ``n`` unknowns' space at ``qpos``:
-        orthonormal columns x, y (the free joint's world translation) and the rotation about the
-        world's vertical (its angular DOFs are in the chassis frame: R^T e_z). Nothing resists
-        them at rest; away from rest they only turn the residual's world-frame force, and a
-        Jacobian column of finite differences holds rounding there (1e-9 of the largest with the
-        built-in car), which a least-squares step would follow."""
-        a = self.free_dof
-        rot = np.zeros(9)
-        mujoco.mju_quat2Mat(rot, qpos[self.free_q + 3:self.free_q + 7])
-        out = np.zeros((n, 3))
-        out[a, 0] = out[a + 1, 1] = 1.0
-        out[a + 3:a + 6, 2] = rot.reshape(3, 3)[2]
-        return out
 
     def set_preloads(self, f: np.ndarray) -> None:
         for c, fc in zip(self.corners, f):
@@ -201,15 +184,21 @@ class _Statics:
         return jac
 
     def converged(self) -> bool:
-        """At rest (every |qacc| below STATIC_ACC_TOL) with the set preloads' wheels at zero stroke."""
-        d = self.data
+        """At rest with the set preloads' wheels at zero stroke: every |qacc| below STATIC_ACC_TOL,
+        where a DOF lighter than 1 kg (kg m^2) is held to the force that leaves a 1 kg DOF (a mount's
+        inertia-free internal state: its qacc is its force over next to no inertia)."""
+        d, m = self.data, self.model
+        full = np.zeros((m.nv, m.nv))
+        mujoco.mj_fullM(m, d, full)
+        inertia = np.minimum(np.diag(full), 1.0)
         strokes = [abs(d.sensordata[self.stroke_adr[c]] - self.design_z[c]) for c in self.corners]
-        return bool(np.max(np.abs(d.qacc)) < STATIC_ACC_TOL and max(strokes, default=0.0) < si(STROKE_TOL_MM))
+        return bool(np.max(np.abs(d.qacc) * inertia) < STATIC_ACC_TOL and max(strokes, default=0.0) < si(STROKE_TOL_MM))
 
     def newton(self, qpos: np.ndarray) -> tuple[np.ndarray, bool]:
         """Newton's method from ``qpos`` (and the current preloads), a backtracking line search on
-        |residual|; the least-squares step leaves the motions that nothing resists (the car's
-        position and heading on the flat road: ``held``; the wheels' spin angles) where they are. Returns
+        |residual|; the minimum-norm least-squares step leaves the motions that nothing resists (the
+        car's position and heading on the flat road, the wheels' spin angles) where they are, to
+        the rounding their finite-difference columns hold. Returns
         (qpos, converged)."""
         nv = self.model.nv
         q = qpos.copy()
@@ -221,8 +210,6 @@ class _Statics:
             if self.converged():
                 return q, True
             jac = self.jacobian(q, f, r)
-            held = self.held(q, jac.shape[1])
-            jac -= (jac @ held) @ held.T  # the minimum-norm step is then orthogonal to them
             step = np.linalg.lstsq(jac, -r, rcond=RCOND)[0]
             size, n0 = 1.0, np.linalg.norm(r)
             for _ in range(LINE_SEARCH_HALVINGS):
