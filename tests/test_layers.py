@@ -1,6 +1,7 @@
 """The package layout's one direction of imports: a module imports only from its own package or
 from packages below it (module-level and function-level imports alike)."""
 import ast
+import functools
 from pathlib import Path
 
 SRC = Path(__file__).resolve().parents[1] / "src" / "ridesim"
@@ -163,15 +164,22 @@ def test_no_module_is_named_like_its_package():
 SUBSYSTEM_NAMES = ("rigid_ring", "envelope", "mcpherson", "five_link", "double_wishbone", "lumps")
 
 
+@functools.lru_cache(maxsize=None)
+def string_constants(src: Path = SRC) -> dict[str, set[str]]:
+    """String constant -> the packages (or top-level modules) of ``src`` that hold it."""
+    out: dict[str, set[str]] = {}
+    for f in src.rglob("*.py"):
+        rel = f.relative_to(src).parts
+        where = rel[0] if len(rel) > 1 else f.stem
+        for n in ast.walk(ast.parse(f.read_text())):
+            if isinstance(n, ast.Constant) and isinstance(n.value, str):
+                out.setdefault(n.value, set()).add(where)
+    return out
+
+
 def packages_naming(name: str, src: Path = SRC) -> set[str]:
     """The packages (or top-level modules) of src/ridesim holding ``name`` as a string constant."""
-    out = set()
-    for f in src.rglob("*.py"):
-        tree = ast.parse(f.read_text())
-        if any(isinstance(n, ast.Constant) and n.value == name for n in ast.walk(tree)):
-            rel = f.relative_to(src).parts
-            out.add(rel[0] if len(rel) > 1 else f.stem)
-    return out
+    return string_constants(src).get(name, set())
 
 
 def test_a_subsystem_is_named_in_at_most_two_packages():
