@@ -133,6 +133,20 @@ def test_powertrain_modes_match_a_six_by_six_by_hand(car, doc):
     assert 8.0 <= next(r["hz"] for r in rows if r["name"] == "bounce") <= 12.0
 
 
+def test_turned_mount_frames_give_the_hand_six_by_six_too(doc, tmp_path):
+    """The built-in mounts all have axes_deg = 0: the same car with each mount frame turned
+    (extrinsic x-y-z degrees) against the hand solution that turns them with scipy."""
+    d = tomllib.loads(tomli_w.dumps(doc))
+    for i, m in enumerate(d["powertrain"]["mounts"]):
+        m["axes_deg"] = [10.0 * (i + 1), -25.0 + 7.0 * i, 40.0 - 15.0 * i]
+    for axle in d["axles"].values():  # the .tir beside the built-in file, by absolute path
+        axle["tyre"]["property_file"] = str(resources.files("ridesim").joinpath("data", axle["tyre"]["property_file"]))
+    v = vehicle.parse(tomli_w.dumps(d), str(tmp_path / "turned.toml"))
+    got = np.array([r["hz"] for r in powertrain.modes(builder.build(v, textures=False)[0].compile())])
+    m, k = _by_hand(d)
+    np.testing.assert_allclose(got, np.sqrt(scipy.linalg.eigh(k, m, eigvals_only=True)) / (2 * np.pi), rtol=0.01)
+
+
 def _sprung(model: mujoco.MjModel) -> tuple[float, np.ndarray, np.ndarray]:
     """Mass, CG and inertia about it (world axes) of the chassis subtree at the design pose."""
     d = mujoco.MjData(model)
@@ -193,6 +207,8 @@ BAD = {
     "nan rate": (_set(2, "damping_ns_per_m", float("nan")), "powertrain.mounts[2].damping_ns_per_m"),
     "no resonance": (_set(0, "track_damping_ns_per_m", 500.0), "powertrain.mounts[0].track_damping_ns_per_m"),
     "unknown model": (_set(3, "model", "foam"), "powertrain.mounts[3].model"),
+    "a name with a slash": (_set(3, "name", "rear roll/x"), "powertrain.mounts[3].name"),
+    "a mount far from the unit": (_set(3, "position_mm", [9000.0, 0.0, 300.0]), "powertrain.mounts[3].position_mm"),
 }
 
 
@@ -211,6 +227,20 @@ def test_bad_powertrain_exits_2_from_the_cli(doc, tmp_path, cli):
     r = cli("vehicle", "check", path, cwd=tmp_path)
     assert r.returncode == 2 and r.stdout == "" and len(r.stderr.splitlines()) == 1, r.stderr
     assert "track_damping_ns_per_m" in r.stderr
+
+
+def test_mounts_too_stiff_for_the_step_are_refused_before_the_run(doc, tmp_path, cli):
+    """Mounts of 1e5 N/mm put the powertrain's modes near 400 Hz: at 0.8 ms (2 pi f h ~ 2) the run
+    diverged and blamed the body; the run now refuses them, naming the mounts' rates."""
+    def stiff(p):
+        for m in p["mounts"]:
+            m["stiffness_n_per_mm"] = [1e5, 1e5, 1e5]
+    path = tmp_path / "stiff.toml"
+    path.write_text(_edit(doc, stiff))
+    r = cli("simulate", "--vehicle", path, "--duration", "1", "-o", tmp_path / "run.npz", cwd=tmp_path)
+    errors = [line for line in r.stderr.splitlines() if line.startswith("ridesim: error:")]
+    assert r.returncode == 2 and len(errors) == 1 and "Traceback" not in r.stderr, r.stderr
+    assert "powertrain.mounts: stiffness_n_per_mm" in errors[0] and not (tmp_path / "run.npz").exists()
 
 
 def test_mount_and_modal_json(cli, tmp_path, car):

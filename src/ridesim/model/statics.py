@@ -187,12 +187,10 @@ class _Statics:
         """At rest with the set preloads' wheels at zero stroke: every |qacc| below STATIC_ACC_TOL,
         where a DOF lighter than 1 kg (kg m^2) is held to the force that leaves a 1 kg DOF (a mount's
         inertia-free internal state: its qacc is its force over next to no inertia)."""
-        d, m = self.data, self.model
-        full = np.zeros((m.nv, m.nv))
-        mujoco.mj_fullM(m, d, full)
-        inertia = np.minimum(np.diag(full), 1.0)
+        d = self.data
         strokes = [abs(d.sensordata[self.stroke_adr[c]] - self.design_z[c]) for c in self.corners]
-        return bool(np.max(np.abs(d.qacc) * inertia) < STATIC_ACC_TOL and max(strokes, default=0.0) < si(STROKE_TOL_MM))
+        return bool(np.max(rest_accelerations(self.model, d)) < STATIC_ACC_TOL
+                    and max(strokes, default=0.0) < si(STROKE_TOL_MM))
 
     def newton(self, qpos: np.ndarray) -> tuple[np.ndarray, bool]:
         """Newton's method from ``qpos`` (and the current preloads), a backtracking line search on
@@ -269,14 +267,25 @@ def equilibrate(vehicle: Vehicle, model: mujoco.MjModel, preloads: builder.Prelo
     return d, s, builder.Preloads(dict(st.preloads))
 
 
+def rest_accelerations(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
+    """|qacc| per DOF as a static state is judged: a DOF lighter than 1 kg (kg m^2) by the force
+    that leaves it, as on a 1 kg DOF (a mount's inertia-free internal state: its qacc is its force
+    over next to no inertia)."""
+    full = np.zeros((model.nv, model.nv))
+    mujoco.mj_fullM(model, data, full)
+    return np.abs(data.qacc) * np.minimum(np.diag(full), 1.0)
+
+
 def check_static(vehicle: Vehicle, model: mujoco.MjModel, data: mujoco.MjData) -> None:
-    """Refuse a state (after mj_forward at rest) that is not static: some |qacc| >= STATIC_ACC_TOL."""
-    i = int(np.argmax(np.abs(data.qacc)))
-    if abs(data.qacc[i]) < STATIC_ACC_TOL:
+    """Refuse a state (after mj_forward at rest) that is not static: some |qacc| >= STATIC_ACC_TOL,
+    weighted as the statics weigh it (``rest_accelerations``)."""
+    acc = rest_accelerations(model, data)
+    i = int(np.argmax(acc))
+    if acc[i] < STATIC_ACC_TOL:
         return
     joint = model.joint(int(model.dof_jntid[i])).name
     raise StaticsError(f"{vehicle.origin}: axles.*.spring, axles.*.tyre, masses: the car is not at rest on a flat "
-                       f"road (an acceleration of {abs(data.qacc[i]):.3g} m/s^2 or rad/s^2 at joint {joint!r}, "
+                       f"road (an acceleration of {acc[i]:.3g} m/s^2 or rad/s^2 at joint {joint!r}, "
                        f"expected below {STATIC_ACC_TOL:g}); expected springs, tyres and masses that carry the car")
 
 

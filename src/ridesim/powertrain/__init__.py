@@ -11,6 +11,7 @@ from typing import Any
 import numpy as np
 
 from ridesim import schema
+from ridesim.errors import UserError
 from ridesim.powertrain import assembly, layout
 from ridesim.powertrain.base import Mount, MountModel
 from ridesim.powertrain.assembly import owns
@@ -20,6 +21,7 @@ from ridesim.registry import Registry
 __all__ = ["MOUNTS", "Mount", "MountModel", "Powertrain", "build", "fit_step", "modes", "owns", "read", "sweep"]
 
 #: Mount model name -> its model.
+MAX_MODE_W_DT = 1.0  # the powertrain's fastest mode on its mounts against the run's step
 MOUNTS: Registry[MountModel] = Registry.of_modules("mount model", __name__, ("rubber", "hydro"), "MODEL")
 
 
@@ -43,8 +45,16 @@ def build(b, ch) -> None:
 def fit_step(model, pt: Powertrain, step_s: float, origin: str) -> np.ndarray:
     """The mounts' internal states on a compiled car fit to the run's time step ``step_s`` (s):
     the Maxwell rates in place; returns the armature to add per DOF (nv, kg: the fluid columns'
-    less their step's inertia), for the caller to add with the mass constants re-derived."""
-    return assembly.fit_step(model, [(m, MOUNTS[m.model]) for m in pt.mounts], step_s, origin)
+    less their step's inertia), for the caller to add with the mass constants re-derived. Mounts
+    so stiff that the powertrain's fastest mode (static rates) has w h >= MAX_MODE_W_DT are refused
+    (the step cannot follow it: 2.4 diverged)."""
+    armature = assembly.fit_step(model, [(m, MOUNTS[m.model]) for m in pt.mounts], step_s, origin)
+    hz, names = layout.rigid_modes(pt.mass_matrix, layout.stiffness(pt, MOUNTS))
+    if 2.0 * np.pi * hz[-1] * step_s >= MAX_MODE_W_DT:
+        raise UserError(f"{origin}: powertrain.mounts: stiffness_n_per_mm gives the powertrain's {names[-1]} mode "
+                        f"{hz[-1]:.0f} Hz, more than the {step_s * 1e3:g} ms step follows (2 pi f h < "
+                        f"{MAX_MODE_W_DT:g}); expected softer mounts or a finer --timestep")
+    return armature
 
 
 def modes(model) -> list[dict]:

@@ -92,7 +92,7 @@ def add(spec: mujoco.MjSpec, ch, pt: Powertrain, models: Registry[MountModel], h
                 terms[name] = terms.get(name, 0.0) - float(axis @ d)
             models[mount.model].add_axis(spec, ch, mount, a, terms, float(static[a]))
     nodes = [c for c in ch.bodies if c.name.startswith(INTERNAL_PREFIX)]  # internal states' bodies, at the core's origin
-    take_out(ch, sum(c.mass for c in nodes), np.zeros(3), sum(np.diag(c.inertia) for c in nodes), "")
+    take_out(ch, sum(c.mass for c in nodes), np.zeros(3), sum(np.diag(c.inertia) for c in nodes), "<mounts>")
 
 
 def host_motion(host, p: np.ndarray) -> list[tuple[str, np.ndarray]]:

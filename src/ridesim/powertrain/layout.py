@@ -13,6 +13,8 @@ body-held stiffness is K = sum_i T_i^T diag(k_i) T_i with the mounts' static rat
 """
 from __future__ import annotations
 
+import re
+
 from dataclasses import dataclass
 from typing import Any
 
@@ -22,6 +24,7 @@ from ridesim import schema
 from ridesim.powertrain.base import Mount, MountModel
 from ridesim.registry import Registry
 
+MAX_MOUNT_REACH_MM = 1500.0  # a mount this far from the unit's CG is not on it (a 2 m long truck engine: ~1 m)
 MIN_MOUNTS = 3
 LINE_TOLERANCE_MM = 1.0  # mounts closer than this to one line are "in a line"
 FREE_MODE_HZ = 0.5  # a rigid-body mode on the mounts below this is "unrestrained"
@@ -138,9 +141,8 @@ def _mount(rd: schema.Reader, d: Any, path: str, models: Registry[MountModel]) -
         raise rd.fail(f"{path}.model", d.get("model") if isinstance(d, dict) else d,
                       "one of " + ", ".join(repr(n) for n in models.names()))
     model = models[rd.choice(d, "model", path, models.names())]
-    fields = tuple(schema.Field(f.key, f.kind, f.doc, f.unit, f.lo, f.hi, f.default, models.names(), f.n)
-                   if f.key == "model" else f for f in MOUNT_FIELDS) + model.section.fields
-    values = schema.Section(path, "", fields).read(rd, d, path)
+    values = schema.Section(path, "", MOUNT_FIELDS + model.section.fields).replace(
+        "model", choices=models.names()).read(rd, d, path)
     common = {f.key: values[f.key] for f in MOUNT_FIELDS}
     own = {f.key: values[f.key] for f in model.section.fields}
     return Mount(**common, params=model.params(own, rd, path, common))
@@ -155,8 +157,16 @@ def _check(rd: schema.Reader, pt: Powertrain, models: Registry[MountModel]) -> N
                       "kg m^2: each positive and at most the sum of the other two)")
     names = [m.name for m in pt.mounts]
     for i, n in enumerate(names):
+        if not re.fullmatch(r"[A-Za-z0-9_]+", n):
+            raise rd.fail(f"powertrain.mounts[{i}].name", n, "a name of letters, digits and _ (it names the mount's "
+                          "MuJoCo elements and `ridesim mount NAME`)")
         if n in names[:i]:
             raise rd.fail(f"powertrain.mounts[{i}].name", n, "a name no other mount has")
+    cg = np.asarray(pt.cg_mm, float)
+    for i, m in enumerate(pt.mounts):
+        if np.linalg.norm(np.asarray(m.position_mm, float) - cg) > MAX_MOUNT_REACH_MM:
+            raise rd.fail(f"powertrain.mounts[{i}].position_mm", list(m.position_mm),
+                          f"a mount within {MAX_MOUNT_REACH_MM:g} mm of the powertrain's cg_mm {list(pt.cg_mm)}")
     if len(pt.mounts) < MIN_MOUNTS:
         raise rd.fail("powertrain.mounts", f"{len(pt.mounts)} mount(s)", f"at least {MIN_MOUNTS} mounts (fewer "
                       "leave a rigid-body mode of the powertrain unrestrained)")

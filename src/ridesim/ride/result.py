@@ -240,7 +240,11 @@ class RunResult:
             if prefix is None:
                 raise UserError(f"{origin}: not a ridesim saved run: unknown array {key!r}")
             fields[dict(SAVED)[prefix]][key.removeprefix(prefix)] = a
-        spec = json.loads(str(arrays["spec_json"])) if "spec_json" in arrays else {}
+        try:
+            spec = json.loads(str(arrays["spec_json"])) if "spec_json" in arrays else {}
+        except ValueError as err:
+            raise UserError(f"{origin}: spec_json: found no JSON object ({err}); expected the run's settings as "
+                            "ridesim saves them") from None
         return cls(spec, arrays["t"], window=tuple(arrays["window"]), max_link_violation_m=float("nan"), **fields)
 
     def save(self, path: str | Path) -> Path:
