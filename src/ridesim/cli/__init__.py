@@ -21,7 +21,7 @@ COMMANDS = (kinematics, hardpoints, index, generate, modal, design_matrix, desig
 def build_parser() -> argparse.ArgumentParser:
     p = _Parser(prog="ridesim", description="Full-vehicle ride simulation and "
                                 "axiomatic suspension design on MuJoCo.")
-    p.add_argument("--version", action="version", version=version_text(),
+    p.add_argument("--version", action=_Version, nargs=0,
                    help="show ridesim's version and those of Python, MuJoCo and numpy it runs on, and exit")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
@@ -34,6 +34,15 @@ def build_parser() -> argparse.ArgumentParser:
     for command in COMMANDS:
         command.add_parser(sub, add)
     return p
+
+
+class _Version(argparse.Action):
+    """``--version``: the versions looked up when asked for (the package metadata reads cost
+    ~30 ms, on every command otherwise)."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        print(version_text())
+        parser.exit()
 
 
 def version_text() -> str:

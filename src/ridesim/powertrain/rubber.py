@@ -16,6 +16,7 @@ which relaxes it exactly (the rig: |K*| within 0.07 % at 0.8 ms, 0.4 % at 30 Hz 
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import mujoco
@@ -44,8 +45,10 @@ def _k(chain, k0: float, c: float, f) -> np.ndarray:
     return kelvin(f, k0, c) + sum(k * 1j * w * tau / (1.0 + 1j * w * tau) for k, tau in chain)
 
 
+@functools.lru_cache(maxsize=256)
 def fit_chain(k0: float, c: float, fit_hz, ratio, loss_deg) -> tuple[tuple[float, float], ...] | None:
-    """The two Maxwell elements ((k_j, tau_j), ...) that give ratio and loss angle at fit_hz, or None."""
+    """The two Maxwell elements ((k_j, tau_j), ...) that give ratio and loss angle at fit_hz, or None
+    (cached per process: a sweep reads the same mounts again and again)."""
     f = np.asarray(fit_hz, float)
     target = k0 * np.asarray(ratio) * np.exp(1j * np.radians(loss_deg))
 
