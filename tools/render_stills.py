@@ -5,7 +5,7 @@ Usage: python tools/render_stills.py [DOCS_FOLDER]
 """
 from __future__ import annotations
 
-import sys
+import argparse
 from pathlib import Path
 
 from ridesim.reports import render
@@ -16,7 +16,10 @@ AT_S = 0.455  # front wheels on the cleat (leading edge 5 m ahead of them, 11.1 
 
 
 def main() -> None:
-    docs = Path(sys.argv[1]) if len(sys.argv) > 1 else Path(__file__).resolve().parents[1] / "docs"
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("docs", nargs="?", type=Path, default=Path(__file__).resolve().parents[1] / "docs",
+                    help="the folder the two PNGs go to (default: docs/)")
+    docs = ap.parse_args().docs
     v = vehicle.load()
     for camera in render.CAMERAS:
         out = docs / f"render_{camera}.png"
