@@ -14,6 +14,7 @@ import math
 import re
 from collections.abc import Callable
 from dataclasses import dataclass, replace
+from pathlib import Path
 from typing import Any
 
 from ridesim import inputs
@@ -236,6 +237,12 @@ class Reader:
         self.error = error
         self.bound = bound or (lambda path: None)
         self.defaulted: list[tuple[str, Any]] = []
+
+    def file(self, name: str) -> str:
+        """A file name the document gives, absolute: relative to the document's folder (the
+        working folder for a document that is not a file, ``<built-in ...>``)."""
+        base = Path(self.origin).parent if not self.origin.startswith("<") else Path.cwd()
+        return str((base / name).resolve())
 
     def fail(self, path: str, found: Any, expected: str) -> UserError:
         return self.error(f"{self.origin}: {path}: found {inputs.shorten(found)}, expected {expected}")

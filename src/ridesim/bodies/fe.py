@@ -8,7 +8,6 @@ compared with the FE file's.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import mujoco
@@ -93,12 +92,6 @@ class FEMode:
                 "mac": self.mac, "damping_ratio": self.damping_ratio}
 
 
-def _path(rd: schema.Reader, v: str) -> str:
-    """A file name of the vehicle file, absolute (relative to the vehicle file's folder)."""
-    base = Path(rd.origin).parent if not rd.origin.startswith("<") else Path.cwd()
-    return str((base / v).resolve())
-
-
 class FESource(BodySource):
     name = NAME
     title = "the user's FE modes (NPZ, or Nastran OP2 + BDF)"
@@ -111,7 +104,7 @@ class FESource(BodySource):
             raise rd.error(f"{rd.origin}: {path}: both modes and max_hz given; expected at most one")
         for key in ("modes_file", "grid_file"):
             if key in out:
-                out[key] = _path(rd, out[key])
+                out[key] = rd.file(out[key])
         if "damping_ratio" in out:
             out["damping_ratio"] = rd.value(RATIOS if isinstance(out["damping_ratio"], list) else RATIO, d,
                                             "damping_ratio", path)

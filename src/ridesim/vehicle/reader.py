@@ -329,8 +329,7 @@ def _body(rd: _Reader, b: dict[str, Any]) -> Body:
     """[body] as fields.BODY read it; the flex table read by its body source (ridesim.bodies)."""
     visual = b.get("visual")
     if visual is not None:
-        base = Path(rd.origin).parent if not rd.origin.startswith("<") else Path.cwd()
-        visual = Visual(str((base / visual["mesh"]).resolve()), visual["units"])
+        visual = Visual(rd.file(visual["mesh"]), visual["units"])
     return Body(b["mass_kg"], b["cg_mm"], b["inertia_kgm2"], bodies.read(rd, b["flex"], SENSOR_NAMES), visual)
 
 
