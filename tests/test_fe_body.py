@@ -337,6 +337,10 @@ def test_bad_settings_are_refused(frame, tmp_path, capsys):
     assert f"mode {N_FILE_MODES} at 400 Hz is above 312 Hz" in line and "0.8 ms time step" in line
     text = fe_frame.fe_vehicle_text(frame, "body.npz", max_hz=MAX_HZ).replace("mass_kg = 1027.0", "mass_kg = 1500.0")
     assert "body.mass_kg: found 1500 kg" in _bad(tmp_path, frame, capsys, text=text)
+    # a powertrain mount's node named for a mount the car does not have
+    line = _bad(tmp_path, frame, capsys, flex={"max_hz": MAX_HZ, "nodes": {"powertrain": {"no_such_mount": 1}}})
+    assert "body.flex.nodes.powertrain.no_such_mount: not a body-side point of that group" in line
+    assert "engine_right" in line  # the mounts it could name
 
 
 def test_bad_nastran_input_is_refused(frame, files, tmp_path, capsys):
