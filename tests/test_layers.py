@@ -8,7 +8,7 @@ SRC = Path(__file__).resolve().parents[1] / "src" / "ridesim"
 # Lowest first. "core" are the small shared modules at the top of the package.
 LAYERS = ["core", "paper", "templates", "tyres", "kinematics", "seats", "bodies", "powertrain", "vehicle", "design", "roads", "model", "ride", "studies",
           "linear", "rigs", "correlate", "reports", "examples", "api", "cli"]
-CORE = {"blas", "errors", "files", "inputs", "notes", "outputs", "interrupts", "mjlog", "progress", "registry",
+CORE = {"blas", "eigen", "errors", "files", "inputs", "notes", "outputs", "interrupts", "mjlog", "progress", "registry",
         "schema"}
 # The one import up the layers, each with its reason: (module, imported module) -> why.
 EXCEPTIONS: dict[tuple[str, str], str] = {}

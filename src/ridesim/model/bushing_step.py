@@ -33,6 +33,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from ridesim.eigen import generalized_eigh
 from ridesim.model import elements
 
 ACCURATE_OMEGA_DT = 0.75  # w h of the fastest bushing mode: 149 Hz at the ring's 0.8 ms step (see above)
@@ -147,14 +148,14 @@ class _Modes:
         mujoco.mj_fullM(self.model, self.data, mass)
         n = self.null
         kn, mn = n.T @ self.k @ n, n.T @ mass[np.ix_(self.keep, self.keep)] @ n
-        w, vec = np.linalg.eig(np.linalg.solve(mn, kn))
-        for i in np.argsort(-w.real):
+        w, vec = generalized_eigh(0.5 * (kn + kn.T), 0.5 * (mn + mn.T))
+        for i in np.argsort(-w):
             full = np.zeros(self.model.nv)
-            full[self.keep] = n @ vec[:, i].real
+            full[self.keep] = n @ vec[:, i]
             total = float(full[self.keep] @ self.k @ full[self.keep])
             share = float(self.element_energy(full).sum()) / total if total > 0 else 0.0
             if share > ENERGY_SHARE:
-                return math.sqrt(max(float(w[i].real), 0.0)), full, share
+                return math.sqrt(max(float(w[i]), 0.0)), full, share
         return 0.0, np.zeros(self.model.nv), 0.0
 
 

@@ -39,7 +39,7 @@ def _inertia6(m: np.ndarray) -> list[float]:
 
 def take_out(ch, mass: float, cg_m, inertia: np.ndarray, origin: str) -> None:
     """The core ``ch`` (an MjsBody with explicit inertial) less a rigid body of ``mass`` (kg) at
-    ``cg_m`` (core frame) with ``inertia`` about it (kg m^2): the powertrain, its mounts' nodes."""
+    ``cg_m`` (core frame) with ``inertia`` about it (kg m^2): the powertrain."""
     m0, c0 = float(ch.mass), np.array(ch.ipos, float)
     f = np.array(ch.fullinertia, float)
     i0 = np.array([[f[0], f[3], f[4]], [f[3], f[1], f[5]], [f[4], f[5], f[2]]])
@@ -90,9 +90,7 @@ def add(spec: mujoco.MjSpec, ch, pt: Powertrain, models: Registry[MountModel], h
             terms = dict(zip(JOINTS, t[a]))
             for name, d in moves:
                 terms[name] = terms.get(name, 0.0) - float(axis @ d)
-            models[mount.model].add_axis(spec, ch, mount, a, terms, float(static[a]))
-    nodes = [c for c in ch.bodies if c.name.startswith(INTERNAL_PREFIX)]  # internal states' bodies, at the core's origin
-    take_out(ch, sum(c.mass for c in nodes), np.zeros(3), sum(np.diag(c.inertia) for c in nodes), "<mounts>")
+            models[mount.model].add_axis(spec, mount, a, terms, float(static[a]))
 
 
 def host_motion(host, p: np.ndarray) -> list[tuple[str, np.ndarray]]:
@@ -170,7 +168,7 @@ def rig(mount: Mount, model: MountModel, axis: int = 2, freq_hz=RIG_FREQUENCIES_
     top.explicitinertial = True
     top.mass, top.ipos, top.inertia = 1.0, [0.0, 0.0, 0.0], [1e-3] * 3
     top.add_joint(name="rig_top", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0.0, 0.0, 1.0])
-    model.add_axis(spec, spec.worldbody, mount, axis, {"rig_top": 1.0}, 0.0)
+    model.add_axis(spec, mount, axis, {"rig_top": 1.0}, 0.0)
     m = spec.compile()
     m.dof_armature[:] += fit_step(m, [(mount, model)], m.opt.timestep, "<mount rig>")
     d = mujoco.MjData(m)

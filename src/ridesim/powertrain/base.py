@@ -88,7 +88,7 @@ class MountModel:
         """K*(0) (N/m): what the mount carries a static load with."""
         return float(self.stiffness(mount, axis, np.zeros(1)).real[0])
 
-    def add_axis(self, spec: mujoco.MjSpec, host, mount: Mount, axis: int, terms: dict[str, float],
+    def add_axis(self, spec: mujoco.MjSpec, mount: Mount, axis: int, terms: dict[str, float],
                  static_m: float) -> None:
         """The MuJoCo elements along ``axis``: deflection = sum terms[j] q_j; ``static_m``: the
         deflection under the static load, so the element carries that load at q = 0."""
@@ -122,14 +122,17 @@ def spring(spec: mujoco.MjSpec, name: str, terms: dict[str, float], k: float, c:
             t.wrap_joint(joint, float(coef))
 
 
-def internal(spec: mujoco.MjSpec, host, name: str, armature: float = NODE_ARMATURE_KG, damping: float = 0.0,
+def internal(spec: mujoco.MjSpec, name: str, armature: float = NODE_ARMATURE_KG, damping: float = 0.0,
              stiffness: float = 0.0, static_m: float = 0.0) -> str:
-    """An internal state: a slide ``name`` on a near-massless body under ``host``, with inertia
+    """An internal state: a slide ``name`` on a near-massless body of its own, with inertia
     ``armature`` (kg), damping to its own rest (N s/m, implicit in the step) and a spring to
     zero (N/m, pushing as at ``static_m``). Returns the joint's name. The body's weight is
     compensated (gravcomp): else a Maxwell spring would carry it at rest (1e-10 m at 1e-6 kg),
-    and the rate a step fit gives it would move the state that the statics solved."""
-    b = host.add_body(name=name, gravcomp=1.0)
+    and the rate a step fit gives it would move the state that the statics solved. The body hangs
+    on the world, not on the car: a scalar state with no mass of its own needs no frame that
+    moves, and off the car's tree its DOF leaves the mass matrix's sparsity (and the step's
+    factorisations) alone (-7 % of the built-in car's step)."""
+    b = spec.worldbody.add_body(name=name, gravcomp=1.0)
     b.explicitinertial = True
     b.mass, b.ipos, b.inertia = NODE_BODY_KG, [0.0, 0.0, 0.0], [NODE_BODY_KG * 1e-3] * 3
     j = b.add_joint(name=name, type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0.0, 0.0, 1.0], armature=armature)

@@ -110,7 +110,7 @@ class Hydro(MountModel):
         z2 = k2 - p.effective_mass_kg * w ** 2 + 1j * w * p.effective_damping_ns_per_m
         return out + k1 * z2 / (k1 + z2)
 
-    def add_axis(self, spec, host, mount: Mount, axis: int, terms: dict[str, float], static_m: float) -> None:
+    def add_axis(self, spec, mount: Mount, axis: int, terms: dict[str, float], static_m: float) -> None:
         name = tag(mount, axis)
         k, c = mount.stiffness_n_per_mm[axis] * 1e3, mount.damping_ns_per_m
         spring(spec, name, terms, k, c, static_m)
@@ -119,7 +119,7 @@ class Hydro(MountModel):
         p = mount.params
         k1, k2 = p.chamber_stiffness_n_per_mm * 1e3, p.bellows_stiffness_n_per_mm * 1e3
         w_static = k1 * static_m / (k1 + k2)
-        fluid = internal(spec, host, f"{name}_track", armature=p.effective_mass_kg,
+        fluid = internal(spec, f"{name}_track", armature=p.effective_mass_kg,
                          damping=p.effective_damping_ns_per_m, stiffness=k2, static_m=w_static)
         spring(spec, f"{name}_chamber", {**terms, fluid: -1.0}, k1, 0.0, static_m - w_static)
 

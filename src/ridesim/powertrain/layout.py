@@ -13,6 +13,7 @@ body-held stiffness is K = sum_i T_i^T diag(k_i) T_i with the mounts' static rat
 """
 from __future__ import annotations
 
+import itertools
 import re
 
 from dataclasses import dataclass
@@ -21,6 +22,7 @@ from typing import Any
 import numpy as np
 
 from ridesim import schema
+from ridesim.eigen import generalized_eigh
 from ridesim.powertrain.base import Mount, MountModel
 from ridesim.registry import Registry
 
@@ -109,15 +111,14 @@ def static_deflection(pt: Powertrain, models: Registry[MountModel], gravity) -> 
 
 def rigid_modes(m: np.ndarray, k: np.ndarray) -> tuple[np.ndarray, list[str]]:
     """Undamped modes of a 6-DOF (u, theta) body: Hz ascending and names, each mode the
-    direction (DOF_NAMES) that holds most of its kinetic energy, no name twice."""
-    from scipy.linalg import eigh
-    from scipy.optimize import linear_sum_assignment
-
-    lam, vec = eigh(k, m)
+    direction (DOF_NAMES) that holds most of its kinetic energy, no name twice (the best of the
+    720 assignments). numpy only: reading a vehicle file does not import scipy (~0.4 s)."""
+    lam, vec = generalized_eigh(k, m)
     share = np.abs(vec * (m @ vec)).T  # mode x DOF
     share /= share.sum(axis=1, keepdims=True)
-    rows, cols = linear_sum_assignment(-share)
-    names = [DOF_NAMES[c] for _, c in sorted(zip(rows, cols))]
+    perms = np.array(list(itertools.permutations(range(len(DOF_NAMES)))))
+    best = perms[np.argmax(share[np.arange(len(DOF_NAMES)), perms].sum(axis=1))]
+    names = [DOF_NAMES[c] for c in best]
     return np.sqrt(np.clip(lam, 0.0, None)) / (2.0 * np.pi), names
 
 

@@ -123,12 +123,12 @@ class Rubber(MountModel):
     def stiffness(self, mount: Mount, axis: int, freq_hz) -> np.ndarray:
         return _k(mount.params.chains[axis], mount.stiffness_n_per_mm[axis] * 1e3, mount.damping_ns_per_m, freq_hz)
 
-    def add_axis(self, spec, host, mount: Mount, axis: int, terms: dict[str, float], static_m: float) -> None:
+    def add_axis(self, spec, mount: Mount, axis: int, terms: dict[str, float], static_m: float) -> None:
         name = tag(mount, axis)
         spring(spec, name, terms, mount.stiffness_n_per_mm[axis] * 1e3, mount.damping_ns_per_m, static_m)
         for j, (k, tau) in enumerate(mount.params.chains[axis]):
             # the node is the damper's deflection; it follows the static deflection (no static force)
-            node = internal(spec, host, f"{name}_maxwell_{j + 1}", damping=k * tau, static_m=0.0)
+            node = internal(spec, f"{name}_maxwell_{j + 1}", damping=k * tau, static_m=0.0)
             spring(spec, f"{name}_maxwell_{j + 1}", {**terms, node: -1.0}, k, 0.0, 0.0)
 
     def settle_s(self, mount: Mount) -> float:

@@ -19,7 +19,7 @@ from mujoco import rollout
 from ridesim import blas, inputs, interrupts, mjlog, notes, powertrain, tyres
 from ridesim.vehicle import bounds
 from ridesim.errors import UserError
-from ridesim.model import builder, bushing_step, statics
+from ridesim.model import builder, bushing_step, solver, statics
 from ridesim.ride.result import RunResult
 from ridesim.ride.road_input import RoadInput, road_input
 from ridesim.vehicle.reader import Vehicle, si, to_mm
@@ -312,6 +312,7 @@ def _prepare(vehicle: Vehicle, spec: RunSpec, reference: Vehicle | None, texture
     mujoco.mj_forward(model, data)
     statics.check_static(vehicle, model, data)  # at rest there, as the statics left it
     model.opt.timestep = spec.timestep_s
+    solver.choose(model, data)  # PGS where the rows are few (the same answer, faster)
     data.qvel[model.jnt_dofadr[model.joint("chassis_free").id]] = -v  # the whole car moves forward (-X); relative DOFs stay at rest
     for c, axle_name, sign in builder.CORNERS:
         r = rolling_radius_m(vehicle, axle_name, "left" if sign < 0 else "right")

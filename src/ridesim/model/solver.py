@@ -1,0 +1,36 @@
+"""The constraint solver a run steps with: MuJoCo's PGS where the car's constraint rows are few
+against its DOFs, else Newton; both converged to the same answer.
+
+The cars' constraints are their linkages' closures (equality rows: a McPherson corner's ball
+joint and tie rod, 4 rows; a double wishbone's 7-10; an FE body's node ties) and nothing else
+(no contacts). Newton factorises the Hessian M + J'DJ (nv x nv, sparse) every step, whatever
+the row count; PGS sweeps the rows of the dual (nefc x nefc, after nefc solves with M's own
+factor). Measured on this round's cars (2 cores; rollout, us per step, Newton | PGS): built-in
+car on rings (nv 108, 8 rows) 94 | 70, on the envelope tyre (nv 92) 77 | 49;
+sedan_force_elements (nv 61, 6 rows) 59 | 45; sla_sedan (nv 49, 20 rows) 40 | 45; the tests'
+FE frame (nv 150, 61 rows) 150 | 271. The rule nefc^2 <= nv picks the faster one on each.
+
+Both solve the same convex problem; PGS, stopped at TOLERANCE (no further improvement in
+double precision) within PGS_ITERATIONS, matches Newton's record of a run to 7e-11 (relative,
+every sensor, the built-in car's bar run; 1e-12 on the others): the choice moves no result.
+Statics and the linear model use Newton (the builder's setting); only the stepping switches.
+"""
+from __future__ import annotations
+
+import mujoco
+
+TOLERANCE = 1e-16  # PGS stops when a sweep improves its cost by less than this (relative)
+PGS_ITERATIONS = 100  # sweeps at most (11 on the built-in car, 37 on sla_sedan's 20 rows)
+
+
+def uses_pgs(nv: int, nefc: int) -> bool:
+    """Whether PGS is the cheaper solve for ``nefc`` constraint rows on ``nv`` DOFs."""
+    return 0 < nefc and nefc * nefc <= nv
+
+
+def choose(model: mujoco.MjModel, data: mujoco.MjData) -> None:
+    """Set ``model``'s solver for stepping from its rows at ``data``'s state (after mj_forward)."""
+    if uses_pgs(model.nv, int(data.nefc)):
+        model.opt.solver = mujoco.mjtSolver.mjSOL_PGS
+        model.opt.tolerance = TOLERANCE
+        model.opt.iterations = PGS_ITERATIONS
