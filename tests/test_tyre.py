@@ -154,6 +154,23 @@ def test_cam_matches_brute_force_on_rough_profile():
     assert np.max(w - brute) < 2e-5
 
 
+@pytest.mark.parametrize("offset", [0.0, 0.06, -0.06])
+def test_cam_on_long_level_road_works_only_near_relief(offset):
+    """A cleat and a step far apart on 60 m of level road (the cam works only where the road has
+    relief, with its reach either side): the same heights as the cam on the whole grid (to 1e-15 m:
+    the grid's positions are offset from another origin) and the level road's own height elsewhere."""
+    from ridesim.tyres.cams import _cam_heights, _cam_heights_on
+    dx, a, b, c = 1e-3, 0.3, 0.3, 1.6
+    x = dx * np.arange(60_000)
+    h = cleat(x, start=20.0) + np.where(x > 45.0, 0.004, 0.0) - 0.002
+    w = _cam_heights(dx, h, a, b, c, offset)
+    whole = _cam_heights_on(dx, h, a, b, c, offset)
+    assert np.max(np.abs(w - whole)) <= 1e-15
+    assert np.all(w[x < 19.0] == -0.002) and np.all(w[x > 46.0] == 0.002)
+    assert w[np.argmin(np.abs(x - 20.005 + offset))] > 0.0  # the cleat lifts the cam above it
+    assert np.array_equal(_cam_heights(dx, np.full(1000, 0.003), a, b, c, offset), np.full(1000, 0.003))
+
+
 def test_random_road_bounds_and_size():
     rng = np.random.default_rng(0)
     x = 1e-3 * np.arange(100_000)

@@ -59,7 +59,7 @@ def effective_heights(vehicle: Vehicle, road: roads.Road, d: np.ndarray, road_ke
     computed once per (road, enveloping, grid) in this process and reused (the
     profile is a pure function of these, so the numbers are the same; arrays read-only).
     """
-    out = {}
+    out, done = {}, []  # done: (enveloping, heights, profile) of this call (a road alike on both tracks: once)
     for axle in ("front", "rear"):
         half_track = float(si(vehicle.axle(axle).design_contact_mm[1]))  # where a CRG road is read
         for track in roads.TRACKS:
@@ -68,7 +68,10 @@ def effective_heights(vehicle: Vehicle, road: roads.Road, d: np.ndarray, road_ke
             hs = _PROFILES.get(key) if key is not None else None
             if hs is None:
                 h = np.asarray(road.height(d, track, half_track), dtype=float)
-                hs = env(d, h)
+                hs = next((p for e, g, p in done if e == env and np.array_equal(g, h)), None)
+                if hs is None:
+                    hs = env(d, h)
+                    done.append((env, h, hs))
                 if key is not None:
                     hs = _PROFILES.put(key, hs)
             out[(axle, track)] = hs

@@ -133,7 +133,24 @@ def _tangent_offset(slope, a, b, c):
 
 
 def _cam_heights(dx, h, a, b, c, offset):
-    """Height (m) of the lowest point of cams centred offset (m) ahead of grid point i of the profile h."""
+    """Height (m) of the lowest point of cams centred offset (m) ahead of grid point i of the profile h.
+    Only the stretch where the road has relief, with a cam's reach either side, is worked on (a
+    cleat on 200 m of level road: 15 ms -> 0.1 ms); elsewhere the cam sits on the level road."""
+    changes = np.flatnonzero(h[1:] != h[:-1])
+    if changes.size == 0:
+        return np.full(h.size, h[0])
+    reach = math.ceil((abs(offset) + a) / dx) + 2
+    lo, hi = max(0, int(changes[0]) - reach), min(h.size, int(changes[-1]) + 2 + reach)
+    if lo == 0 and hi == h.size:
+        return _cam_heights_on(dx, h, a, b, c, offset)
+    w = np.empty(h.size)
+    w[:lo], w[hi:] = h[0], h[-1]  # on level road, the road
+    w[lo:hi] = _cam_heights_on(dx, h[lo:hi], a, b, c, offset)
+    return w
+
+
+def _cam_heights_on(dx, h, a, b, c, offset):
+    """_cam_heights on the whole of h."""
     n = h.size
     x = dx * np.arange(n)
     # Directly below the cam (u = 0): always a candidate, and the end value beyond the grid.
