@@ -342,82 +342,6 @@
         <site name="mount_front_roll" size="0.015" pos="-0.334 -0.02 -0.08" rgba="0.9 0.4 0.1 1"/>
         <site name="mount_rear_roll" size="0.015" pos="0.326 -0.02 -0.12" rgba="0.9 0.4 0.1 1"/>
       </body>
-      <body name="mount_engine_right_z_track" gravcomp="1">
-        <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-        <joint name="mount_engine_right_z_track" type="slide" stiffness="20000" springref="0.00279624" armature="45" damping="4000"/>
-      </body>
-      <body name="mount_gearbox_left_x_maxwell_1" gravcomp="1">
-        <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-        <joint name="mount_gearbox_left_x_maxwell_1" type="slide" armature="1e-06" damping="93.4342"/>
-      </body>
-      <body name="mount_gearbox_left_x_maxwell_2" gravcomp="1">
-        <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-        <joint name="mount_gearbox_left_x_maxwell_2" type="slide" armature="1e-06" damping="3672.24"/>
-      </body>
-      <body name="mount_gearbox_left_y_maxwell_1" gravcomp="1">
-        <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-        <joint name="mount_gearbox_left_y_maxwell_1" type="slide" armature="1e-06" damping="93.4342"/>
-      </body>
-      <body name="mount_gearbox_left_y_maxwell_2" gravcomp="1">
-        <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-        <joint name="mount_gearbox_left_y_maxwell_2" type="slide" armature="1e-06" damping="3672.24"/>
-      </body>
-      <body name="mount_gearbox_left_z_maxwell_1" gravcomp="1">
-        <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-        <joint name="mount_gearbox_left_z_maxwell_1" type="slide" armature="1e-06" damping="237.832"/>
-      </body>
-      <body name="mount_gearbox_left_z_maxwell_2" gravcomp="1">
-        <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-        <joint name="mount_gearbox_left_z_maxwell_2" type="slide" armature="1e-06" damping="9347.53"/>
-      </body>
-      <body name="mount_front_roll_x_maxwell_1" gravcomp="1">
-        <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-        <joint name="mount_front_roll_x_maxwell_1" type="slide" armature="1e-06" damping="67.9521"/>
-      </body>
-      <body name="mount_front_roll_x_maxwell_2" gravcomp="1">
-        <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-        <joint name="mount_front_roll_x_maxwell_2" type="slide" armature="1e-06" damping="2670.72"/>
-      </body>
-      <body name="mount_front_roll_y_maxwell_1" gravcomp="1">
-        <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-        <joint name="mount_front_roll_y_maxwell_1" type="slide" armature="1e-06" damping="25.482"/>
-      </body>
-      <body name="mount_front_roll_y_maxwell_2" gravcomp="1">
-        <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-        <joint name="mount_front_roll_y_maxwell_2" type="slide" armature="1e-06" damping="1001.52"/>
-      </body>
-      <body name="mount_front_roll_z_maxwell_1" gravcomp="1">
-        <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-        <joint name="mount_front_roll_z_maxwell_1" type="slide" armature="1e-06" damping="25.482"/>
-      </body>
-      <body name="mount_front_roll_z_maxwell_2" gravcomp="1">
-        <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-        <joint name="mount_front_roll_z_maxwell_2" type="slide" armature="1e-06" damping="1001.52"/>
-      </body>
-      <body name="mount_rear_roll_x_maxwell_1" gravcomp="1">
-        <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-        <joint name="mount_rear_roll_x_maxwell_1" type="slide" armature="1e-06" damping="127.41"/>
-      </body>
-      <body name="mount_rear_roll_x_maxwell_2" gravcomp="1">
-        <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-        <joint name="mount_rear_roll_x_maxwell_2" type="slide" armature="1e-06" damping="5007.6"/>
-      </body>
-      <body name="mount_rear_roll_y_maxwell_1" gravcomp="1">
-        <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-        <joint name="mount_rear_roll_y_maxwell_1" type="slide" armature="1e-06" damping="25.482"/>
-      </body>
-      <body name="mount_rear_roll_y_maxwell_2" gravcomp="1">
-        <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-        <joint name="mount_rear_roll_y_maxwell_2" type="slide" armature="1e-06" damping="1001.52"/>
-      </body>
-      <body name="mount_rear_roll_z_maxwell_1" gravcomp="1">
-        <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-        <joint name="mount_rear_roll_z_maxwell_1" type="slide" armature="1e-06" damping="25.482"/>
-      </body>
-      <body name="mount_rear_roll_z_maxwell_2" gravcomp="1">
-        <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-        <joint name="mount_rear_roll_z_maxwell_2" type="slide" armature="1e-06" damping="1001.52"/>
-      </body>
     </body>
     <body name="road_anchor_fl" pos="1.72441 -0.772 0" mocap="true">
       <site name="road_anchor_fl" size="0.01" group="5"/>
@@ -430,6 +354,82 @@
     </body>
     <body name="road_anchor_rr" pos="4.42147 0.768 0" mocap="true">
       <site name="road_anchor_rr" size="0.01" group="5"/>
+    </body>
+    <body name="mount_engine_right_z_track" gravcomp="1">
+      <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+      <joint name="mount_engine_right_z_track" type="slide" stiffness="20000" springref="0.00279624" armature="45" damping="4000"/>
+    </body>
+    <body name="mount_gearbox_left_x_maxwell_1" gravcomp="1">
+      <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+      <joint name="mount_gearbox_left_x_maxwell_1" type="slide" armature="1e-06" damping="93.4342"/>
+    </body>
+    <body name="mount_gearbox_left_x_maxwell_2" gravcomp="1">
+      <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+      <joint name="mount_gearbox_left_x_maxwell_2" type="slide" armature="1e-06" damping="3672.24"/>
+    </body>
+    <body name="mount_gearbox_left_y_maxwell_1" gravcomp="1">
+      <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+      <joint name="mount_gearbox_left_y_maxwell_1" type="slide" armature="1e-06" damping="93.4342"/>
+    </body>
+    <body name="mount_gearbox_left_y_maxwell_2" gravcomp="1">
+      <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+      <joint name="mount_gearbox_left_y_maxwell_2" type="slide" armature="1e-06" damping="3672.24"/>
+    </body>
+    <body name="mount_gearbox_left_z_maxwell_1" gravcomp="1">
+      <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+      <joint name="mount_gearbox_left_z_maxwell_1" type="slide" armature="1e-06" damping="237.832"/>
+    </body>
+    <body name="mount_gearbox_left_z_maxwell_2" gravcomp="1">
+      <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+      <joint name="mount_gearbox_left_z_maxwell_2" type="slide" armature="1e-06" damping="9347.53"/>
+    </body>
+    <body name="mount_front_roll_x_maxwell_1" gravcomp="1">
+      <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+      <joint name="mount_front_roll_x_maxwell_1" type="slide" armature="1e-06" damping="67.9521"/>
+    </body>
+    <body name="mount_front_roll_x_maxwell_2" gravcomp="1">
+      <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+      <joint name="mount_front_roll_x_maxwell_2" type="slide" armature="1e-06" damping="2670.72"/>
+    </body>
+    <body name="mount_front_roll_y_maxwell_1" gravcomp="1">
+      <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+      <joint name="mount_front_roll_y_maxwell_1" type="slide" armature="1e-06" damping="25.482"/>
+    </body>
+    <body name="mount_front_roll_y_maxwell_2" gravcomp="1">
+      <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+      <joint name="mount_front_roll_y_maxwell_2" type="slide" armature="1e-06" damping="1001.52"/>
+    </body>
+    <body name="mount_front_roll_z_maxwell_1" gravcomp="1">
+      <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+      <joint name="mount_front_roll_z_maxwell_1" type="slide" armature="1e-06" damping="25.482"/>
+    </body>
+    <body name="mount_front_roll_z_maxwell_2" gravcomp="1">
+      <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+      <joint name="mount_front_roll_z_maxwell_2" type="slide" armature="1e-06" damping="1001.52"/>
+    </body>
+    <body name="mount_rear_roll_x_maxwell_1" gravcomp="1">
+      <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+      <joint name="mount_rear_roll_x_maxwell_1" type="slide" armature="1e-06" damping="127.41"/>
+    </body>
+    <body name="mount_rear_roll_x_maxwell_2" gravcomp="1">
+      <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+      <joint name="mount_rear_roll_x_maxwell_2" type="slide" armature="1e-06" damping="5007.6"/>
+    </body>
+    <body name="mount_rear_roll_y_maxwell_1" gravcomp="1">
+      <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+      <joint name="mount_rear_roll_y_maxwell_1" type="slide" armature="1e-06" damping="25.482"/>
+    </body>
+    <body name="mount_rear_roll_y_maxwell_2" gravcomp="1">
+      <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+      <joint name="mount_rear_roll_y_maxwell_2" type="slide" armature="1e-06" damping="1001.52"/>
+    </body>
+    <body name="mount_rear_roll_z_maxwell_1" gravcomp="1">
+      <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+      <joint name="mount_rear_roll_z_maxwell_1" type="slide" armature="1e-06" damping="25.482"/>
+    </body>
+    <body name="mount_rear_roll_z_maxwell_2" gravcomp="1">
+      <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+      <joint name="mount_rear_roll_z_maxwell_2" type="slide" armature="1e-06" damping="1001.52"/>
     </body>
   </worldbody>
 
@@ -1038,6 +1038,6 @@
   </sensor>
 
   <keyframe>
-    <key name="settled" qpos="4.64973e-12 -2.96849e-09 0.0505797 0.999991 -2.44738e-08 -0.00416173 -5.98853e-09 0.00038876 0.000127701 0.000731611 0.00307278 1 -0.000471148 0.000382976 0.000677361 -0.00368628 -1.38128e-12 1.53487e-05 0.00203104 -1.38128e-12 -1.38128e-12 -9.66855e-05 -0.00024937 -2.02469e-05 0.00107254 0.000830603 0.000451303 -0.000606939 -0.000145481 -0.000451303 1 -0.000425451 0.000505228 0.000356488 1.68075e-12 1.17768e-05 0.00161042 1.68075e-12 1.68075e-12 0.000991197 0.00116924 0.000461838 0.00012769 -0.000731565 0.00307297 1 0.000465325 0.000378007 -0.000676931 -0.00375741 2.91352e-12 1.53689e-05 0.00203105 2.91352e-12 2.91352e-12 -9.66764e-05 0.000249356 -2.03461e-05 -0.00127458 0.000830559 0.000406252 -0.000596906 0.000146556 -0.000406252 1 0.000426051 0.00049697 -0.000349776 2.18016e-12 1.18034e-05 0.00161042 2.18016e-12 2.18016e-12 0.000991804 0.00107169 0.000412092 -0.00032055 2.4212e-07 3.44308e-07 -0.000308699 2.4212e-07 3.44308e-07 -0.000382923 2.4212e-07 3.44308e-07 4.49363e-06 -0.00016701 -0.000189203 -6.36685e-06 6.85851e-06 0.000424963 8.28715e-05 2.97902e-06 -2.03374e-07 -1.9307e-06 -6.09886e-06 -6.09886e-06 -3.08932e-06 -3.08932e-06 -3.07259e-07 -3.07259e-07 -6.60924e-06 -6.60924e-06 1.35562e-05 1.35562e-05 1.22092e-05 1.22092e-05 -6.7284e-06 -6.7284e-06 1.67368e-05 1.67368e-05 1.02431e-05 1.02431e-05"/>
+    <key name="settled" qpos="-4.49704e-09 -5.27268e-09 0.0505797 0.999991 -2.4464e-08 -0.00416173 -3.62884e-09 0.00038876 0.000127701 0.000731611 0.00307278 1 -0.000471148 0.000382976 0.000677361 -0.00368628 -7.82208e-12 1.53487e-05 0.00203104 -7.82208e-12 -7.82208e-12 -9.66855e-05 -0.00024937 -2.02469e-05 0.00107254 0.000830603 0.000451303 -0.000606939 -0.000145481 -0.000451303 1 -0.000425451 0.000505228 0.000356488 -1.83055e-12 1.17768e-05 0.00161042 -1.83055e-12 -1.83055e-12 0.000991197 0.00116924 0.000461838 0.00012769 -0.000731565 0.00307297 1 0.000465325 0.000378007 -0.000676931 -0.00375741 -3.5207e-12 1.53689e-05 0.00203105 -3.5207e-12 -3.5207e-12 -9.66764e-05 0.000249356 -2.03461e-05 -0.00127458 0.000830559 0.000406252 -0.000596906 0.000146556 -0.000406252 1 0.000426051 0.00049697 -0.000349776 -3.83715e-12 1.18034e-05 0.00161042 -3.83715e-12 -3.83715e-12 0.000991804 0.00107169 0.000412092 -0.00032055 2.4212e-07 3.44308e-07 -0.000308699 2.4212e-07 3.44308e-07 -0.000382923 2.4212e-07 3.44308e-07 4.49363e-06 -0.00016701 -0.000189203 -6.36685e-06 6.85851e-06 0.000424963 8.28715e-05 2.97902e-06 -2.03374e-07 -1.9307e-06 -6.09886e-06 -6.09886e-06 -3.08932e-06 -3.08932e-06 -3.07259e-07 -3.07259e-07 -6.60924e-06 -6.60924e-06 1.35562e-05 1.35562e-05 1.22092e-05 1.22092e-05 -6.7284e-06 -6.7284e-06 1.67368e-05 1.67368e-05 1.02431e-05 1.02431e-05"/>
   </keyframe>
 </mujoco>

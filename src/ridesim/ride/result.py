@@ -167,6 +167,10 @@ class RunResult:
         dict
             Position -> {a_w_seat, a_w_floor, seat_pct, rmsi_mean_seat, vdv_seat}.
         """
+        return self._seats({})
+
+    def _seats(self, floors: dict[str, dict]) -> dict[str, dict[str, float]]:
+        """:meth:`seats`, with the floor positions' Wk summaries that ``floors`` already holds."""
         from ridesim.ride import metrics
 
         out = {}
@@ -174,7 +178,7 @@ class RunResult:
             if key.startswith(SEAT_PREFIX):
                 pos = key.removeprefix(SEAT_PREFIX)
                 seat = metrics.summary(self.t, self.acc(key), "Wk", window=self.window)
-                floor = metrics.summary(self.t, self.acc(pos), "Wk", window=self.window)
+                floor = floors.get(pos) or metrics.summary(self.t, self.acc(pos), "Wk", window=self.window)
                 out[pos] = {"a_w_seat": seat["a_w"], "a_w_floor": floor["a_w"],
                             "seat_pct": 100.0 * seat["a_w"] / floor["a_w"] if floor["a_w"] > 0 else float("nan"),
                             "rmsi_mean_seat": seat["rmsi_mean"], "vdv_seat": seat["vdv"]}
@@ -191,8 +195,8 @@ class RunResult:
             (:meth:`seats`) for a car with seats.
         """
         iso = self.comfort()
-        seats = self.seats()
-        return {"rmsi_mean": self.rmsi_mean(), "rmsi_mean_x": self.rmsi_mean("x"),
+        seats = self._seats(iso)  # the floor beneath each seat: its position's summary, once
+        return {"rmsi_mean": {p: float(iso[p]["rmsi_mean"]) for p in iso}, "rmsi_mean_x": self.rmsi_mean("x"),
                 "iso2631_wk": {p: {k: iso[p][k] for k in ("a_w", "vdv", "mtvv")} for p in iso},
                 "window_s": list(self.window), "units": "m/s^2", **({"seat": seats} if seats else {})}
 
