@@ -128,6 +128,29 @@ def test_free_vibration_of_the_compiled_body(frame, files):
         assert abs(zeta / ZETA[j] - 1) < 0.1, (mid, zeta, ZETA[j])
 
 
+def test_a_sensor_on_the_core_reads_its_node_s_elastic_motion(frame, files):
+    """A sensor whose node carries nothing else rides on the core: in each kept mode alone (the
+    modal DOFs p = T^-1 e_j, q = e_j) the elastic tendons ``elastic_<sensor>_x|y|z`` read the
+    frame's own mode shape at the sensor's node (its translation, body axes); the run adds their
+    rates, turned to the world, to the site's velocity (ride.run.world_velocity)."""
+    v = vehicle.load(files / "npz.toml")
+    model, b = _body_model(v)
+    plan = b.body.plan
+    on_core = [s for s in v.sensors if plan.point_node[f"sensors.{s}"] in plan.sensor_nodes]
+    assert on_core and all(model.site(f"sensor_{s}").bodyid == model.body("chassis").id for s in on_core)
+    padr = np.array([model.jnt_qposadr[model.joint(f"fe_coord_{i + 1}").id] for i in range(len(plan.kept.mode_id))])
+    data = mujoco.MjData(model)
+    for j, mid in enumerate(plan.kept.mode_id):
+        data.qpos[:] = model.qpos0
+        data.qpos[padr] = np.linalg.solve(b.body.coords, np.eye(len(padr))[j])
+        mujoco.mj_kinematics(model, data)
+        mujoco.mj_tendon(model, data)
+        for s in on_core:
+            want = frame.phi[mid - 1][plan.point_node[f"sensors.{s}"], :3]
+            got = [data.ten_length[model.tendon(f"elastic_{s}_{a}").id] for a in "xyz"]
+            assert np.allclose(got, want, rtol=1e-9, atol=1e-12 * np.abs(frame.phi[mid - 1]).max()), (mid, s)
+
+
 @pytest.mark.parametrize("kind", ["npz", "op2"])
 def test_body_mass_cg_inertia_are_the_fe_models(frame, files, kind):
     """The compiled body's mass, CG and inertia (summed here over its bodies) against the

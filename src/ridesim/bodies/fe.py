@@ -164,12 +164,15 @@ class FESource(BodySource):
         plan = b.body.plan
         elastic = elastic[: len(plan.kept.mode_id)]
         points = models.body_points(vehicle)
-        carriers = {key: plan.node_name(plan.point_node[key]) for key in points}
+        on_node = {key: plan.point_node[key] in plan.nodes for key in points}  # else a sensor on the core
+        carriers = {key: plan.node_name(plan.point_node[key]) if on_node[key] else "chassis" for key in points}
         shapes = shapes_at(model, points, carriers, vecs[:, elastic])
-        # the FE file's own shapes at the mapped nodes, in the sign of the model's: the model's modes
-        # are these (modes(), MAC 1.000) but it moves a node only along the slides its parts need
+        # the FE file's own shapes at the mapped nodes, in the sign of the model's (read at the node
+        # bodies): the model's modes are these (modes(), MAC 1.000) but it moves a node only along
+        # the slides its parts need
         fe = np.stack([[plan.kept.phi[j][plan.point_node[k], :3] for k in points] for j in range(len(elastic))])
-        shapes = fe * np.sign(np.einsum("mpi,mpi->m", fe, shapes))[:, None, None]
+        mask = np.array([on_node[k] for k in points], float)[None, :, None]
+        shapes = fe * np.sign(np.einsum("mpi,mpi->m", fe * mask, shapes))[:, None, None]
         return point_shapes(points, np.sqrt(w2[elastic]) / (2 * np.pi), shapes)
 
     def modes_text(self, modes: list[FEMode]) -> str:

@@ -1,11 +1,11 @@
-"""The FE body in MuJoCo: modal coordinates as DOFs (a Ritz basis), the attachment and sensor nodes tied to them.
+"""The FE body in MuJoCo: modal coordinates as DOFs (a Ritz basis), the attachment nodes tied to them.
 
 Design (``[body.flex] source = "fe"``; docs/fe-body.md):
 - the ``chassis`` core on the free joint carries the FE body's rigid mass, CG and inertia
   (from the FE masses), less 0.01 kg per node body;
-- each FE node that carries a body-side hardpoint or a sensor is a body ``fe_node_<id>``
-  under the core on up to three slides and three hinges (``FEPart.axes``: x, y, z where a
-  part hangs on it or a sensor sits on it, and the rotations about x, y, z where a part
+- each FE node that carries a body-side hardpoint (or a powertrain mount) is a body
+  ``fe_node_<id>`` under the core on up to three slides and three hinges (``FEPart.axes``: x, y, z where a
+  part hangs on it or a sensor sits on it too, and the rotations about x, y, z where a part
   hangs on it and the file's shapes turn it; along the tendons that end on it otherwise),
   each with its FE node mass or inertia (at least ``NODE_ELASTIC_MIN_KG`` /
   ``NODE_ELASTIC_MIN_KGM2``) as armature (elastic motion only), held by a tendon equality at
@@ -18,7 +18,9 @@ Design (``[body.flex] source = "fe"``; docs/fe-body.md):
 - each kept mode j is the fixed tendon ``fe_mode_<id>`` = q_j (mass-weighted over the
   node slides and the modal DOFs, equal to q_j where the equalities hold), stiffness
   w_j^2, damping 2 zeta_j w_j. Kinetic energy q'^T q', stiffness diag(w^2): the
-  model's free-free modes are the FE modes.
+  model's free-free modes are the FE modes;
+- a sensor whose node carries nothing else sits on the core; its node's elastic velocity is
+  read off the modal DOFs (``FEPart.elastic_tendons``).
 
 Limits: linear, small deflections in the core frame (no geometric stiffening, no
 rigid/elastic inertia coupling beyond the linear one); a sensor's node passes its
@@ -67,7 +69,8 @@ class Plan:
     fe: fe_modes.FEModes
     kept: fe_modes.KeptModes
     point_node: dict[str, int]  # "fl.strut_top" / "sensors.driver" -> FE node index
-    nodes: tuple[int, ...]  # FE node indices that become bodies (file order)
+    nodes: tuple[int, ...]  # FE node indices that become bodies (file order): those a part or mount uses
+    sensor_nodes: tuple[int, ...]  # the nodes that carry only sensors (no body: ``elastic_tendons``)
     mass_kg: float
     cg_m: np.ndarray
     inertia_kgm2: np.ndarray  # about the CG
@@ -115,8 +118,9 @@ def _make_plan(vehicle: Vehicle, points: dict[str, tuple[str, np.ndarray]], time
         raise FEError(f"{origin}: body.flex.nodes.{unknown[0]}: not a body-side point of that group; expected one of "
                       f"{', '.join(allowed)}")
     point_node = fe_modes.map_points(fe, points, by_id, flex.node_tolerance_mm, origin, optional=("powertrain.",))
-    nodes = tuple(sorted(set(point_node.values())))
-    return Plan(fe, kept, point_node, nodes, m, cg, inertia)
+    used = {k for key, k in point_node.items() if not key.startswith("sensors.")}
+    sensor_nodes = tuple(sorted(set(point_node.values()) - used))
+    return Plan(fe, kept, point_node, tuple(sorted(used)), sensor_nodes, m, cg, inertia)
 
 
 def node_shapes(kept: fe_modes.KeptModes, axes: dict[int, np.ndarray]) -> np.ndarray:
@@ -126,7 +130,7 @@ def node_shapes(kept: fe_modes.KeptModes, axes: dict[int, np.ndarray]) -> np.nda
     return np.vstack([a @ kept.phi[:, k, :].T for k, a in axes.items()])
 
 
-def elastic_split(p: Plan, axes: dict[int, np.ndarray], passive=frozenset()) -> tuple[np.ndarray, np.ndarray]:
+def elastic_split(p: Plan, axes: dict[int, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
     """Share the kept modes' kinetic energy between the node bodies and the modal DOFs.
 
     Each node body carries its FE node mass m_a (at least ``NODE_ELASTIC_MIN_KG``) in its
@@ -137,12 +141,9 @@ def elastic_split(p: Plan, axes: dict[int, np.ndarray], passive=frozenset()) -> 
     coordinates p with q = T p and T^T M_r T = I (a Ritz step in the kept basis), so the
     model's kinetic energy is q'^T q' and its free-free modes are the FE modes exactly.
     A node body with real mass is what lets a damper on it act implicitly (implicitfast,
-    the rigid ring) without the growing mode that 0.01 kg nodes under 2.4 kN s/m gave. A node
-    in ``passive`` (one that carries only a sensor: no damper acts on it) carries none: the
-    modal DOFs take its share, and the modal tendons leave its slides out (the beam-frame
-    car's step: -10 %, its RMSI within 0.05 %).
+    the rigid ring) without the growing mode that 0.01 kg nodes under 2.4 kN s/m gave.
     Returns (armature per DOF in kg or kg m^2, T)."""
-    m_a = np.concatenate([np.zeros(len(a)) if k in passive else _dof_inertia(p, k, a) for k, a in axes.items()])
+    m_a = np.concatenate([_dof_inertia(p, k, a) for k, a in axes.items()])
     phi_a = node_shapes(p.kept, axes)
     carried = phi_a.T @ (m_a[:, None] * phi_a)
     top = float(np.linalg.eigvalsh(carried).max())
@@ -175,7 +176,6 @@ class FEPart(Part):
     node_bodies: dict[int, mujoco.MjsBody] = field(default_factory=dict)
     node_axes: dict[int, np.ndarray] = field(default_factory=dict)  # FE node -> its slide axes (rows), by finish()
     coords: np.ndarray | None = None  # q = coords @ p (elastic_split), by finish()
-    passive: frozenset = frozenset()  # nodes that carry only sensors (no elastic mass), by finish()
     chassis: Any = None  # the core body, by add()
 
     def world(self) -> None:
@@ -198,7 +198,8 @@ class FEPart(Part):
         return self.chassis if k is None else self.node_bodies[k]
 
     def add(self, ch) -> None:
-        """Node bodies under the core (their slides come in ``finish``); sensor sites on theirs."""
+        """Node bodies under the core (their slides come in ``finish``); sensor sites on theirs, or
+        on the core where the sensor's node carries nothing else (``elastic_tendons``)."""
         p = self.plan
         self.chassis = ch
         for k in p.nodes:
@@ -210,8 +211,9 @@ class FEPart(Part):
             self.node_bodies[k] = body
         for s, pos_mm in self.b.v.sensors.items():
             k = p.point_node[f"sensors.{s}"]
-            self.node_bodies[k].add_site(name=f"sensor_{s}", pos=np.asarray(pos_mm, float) * MM - p.fe.xyz_m[k],
-                                         size=[0.02] * 3, rgba=[0.1, 0.9, 0.1, 1])
+            on = self.node_bodies.get(k, ch)
+            on.add_site(name=f"sensor_{s}", pos=np.asarray(pos_mm, float) * MM - (0.0 if on is ch else p.fe.xyz_m[k]),
+                        size=[0.02] * 3, rgba=[0.1, 0.9, 0.1, 1])
 
     def mount(self, axle_name: str, side: str, corner: str):
         return Mount(self, self.b.spec.body("chassis"), corner), np.zeros(3)  # positions in the core frame
@@ -222,13 +224,9 @@ class FEPart(Part):
         DOFs (stiffness w_j^2, damping 2 zeta_j w_j), and the node equalities u = Phi_a T p."""
         b, p = self.b, self.plan
         s, kept = b.spec, p.kept
-        if b.with_suspension:
-            axes, passive = self.axes(), self.sensor_only()
-        else:
-            car = b.models.build(b.v, textures=False)[1].body
-            axes, passive = car.node_axes, car.passive
-        armature, coords = elastic_split(p, axes, passive)
-        self.node_axes, self.coords, self.passive = axes, coords, passive
+        axes = self.axes() if b.with_suspension else b.models.build(b.v, textures=False)[1].body.node_axes
+        armature, coords = elastic_split(p, axes)
+        self.node_axes, self.coords = axes, coords
         phi_a = node_shapes(kept, axes)
         # q = Phi_a^T A u + M_r T p where the node equalities hold (Phi_a^T A Phi_a + M_r = I):
         # the mass-weighted modal coordinate, whose unconstrained inverse inertia is 1 as the
@@ -262,13 +260,28 @@ class FEPart(Part):
                                     name1=name)
                 eq.solref, eq.solimp = b.models.EQ_SOLREF, b.models.EQ_SOLIMP
                 row += 1
+        self.elastic_tendons()
 
-    def sensor_only(self) -> frozenset:
-        """The nodes that carry a sensor and nothing else (no part, no tendon, no mount)."""
-        p = self.plan
-        used = {int(k) for key, k in p.point_node.items() if not key.startswith("sensors.")}
-        sensors = {p.point_node[f"sensors.{s}"] for s in self.b.v.sensors}
-        return frozenset(k for k in sensors if k not in used and not list(self.node_bodies[k].bodies))
+    def elastic_tendons(self) -> None:
+        """A sensor whose node carries nothing else rides on the core, its node's elastic
+        translation (body axes) read off the modal DOFs: fixed tendons
+        ``elastic_<sensor>_x|y|z`` = sum_i (Phi_node T)_i p_i and their rates as sensors
+        ``elastic_vel_<sensor>_x|y|z`` (ride.run adds them to the site's velocity). No node
+        body, slides or equalities: on the beam-frame car 15 DOFs and 15 constraint rows fewer,
+        the step 11 % cheaper."""
+        p, s = self.plan, self.b.spec
+        for name in self.b.v.sensors:
+            k = p.point_node[f"sensors.{name}"]
+            if k not in p.sensor_nodes:
+                continue
+            shapes = p.kept.phi[:, k, :3].T @ self.coords  # node translation (3) per modal DOF
+            for axis, row in zip("xyz", shapes):
+                t = s.add_tendon(name=f"elastic_{name}_{axis}")
+                for i, coef in enumerate(row):
+                    if coef != 0.0:
+                        t.wrap_joint(f"fe_coord_{i + 1}", float(coef))
+                s.add_sensor(name=f"elastic_vel_{name}_{axis}", type=mujoco.mjtSensor.mjSENS_TENDONVEL,
+                             objtype=mujoco.mjtObj.mjOBJ_TENDON, objname=t.name)
 
     def axes(self) -> dict[int, np.ndarray]:
         """The DOFs of each node body as rows (6 columns: [axis, 0] a slide, [0, axis] a hinge;

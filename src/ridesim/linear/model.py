@@ -537,6 +537,8 @@ def matrix_outputs(lm: LinearModel) -> dict[str, float]:
     accelerations and metrics."""
     prep, model = lm.prep, lm.model
     names = [f"vel_{p}" for p in ride.POSITIONS] + ["chassis_quat"] + [f"tyre_load_{c}" for c in CORNER_NAMES]
+    names += [f"elastic_vel_{p}_{a}" for p in ride.POSITIONS for a in "xyz"
+              if mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, f"elastic_vel_{p}_{a}") >= 0]
     rows = np.concatenate([np.arange(lm.sensor_rows(n).start, lm.sensor_rows(n).stop) for n in names])
     sd = np.zeros((prep.nstep, model.nsensordata))
     du = lm.road_deviation()
@@ -548,7 +550,7 @@ def matrix_outputs(lm: LinearModel) -> dict[str, float]:
     rot = ride._rotations(ride._sensor(model, sd, "chassis_quat"))
     out = {}
     for p in ride.POSITIONS:
-        v0 = lm.y0[lm.sensor_rows(f"vel_{p}")]
+        v0 = ride.initial_velocity(model, lm.y0, f"vel_{p}")
         acc = ride._acceleration(model, sd, f"vel_{p}", v0, dt, rot)
         out[f"rmsi_mean.{p}"] = metrics.rmsi_mean(t, acc[:, 2], window=(prep.spec.settle_s, float(t[-1])))
     val = time_validity(lm, sd, du)

@@ -30,6 +30,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import mujoco
 import numpy as np
 
 from ridesim.ride import metrics
@@ -94,6 +95,9 @@ def output_rows(lm: LinearModel) -> tuple[list[str], np.ndarray, np.ndarray, np.
     for p in POSITIONS:
         rows = lm.sensor_rows(f"vel_{p}")
         cv, dv = rot.T @ lm.C[rows], rot.T @ lm.D[rows]
+        if mujoco.mj_name2id(lm.model, mujoco.mjtObj.mjOBJ_SENSOR, f"elastic_vel_{p}_x") >= 0:  # ride.run.world_velocity
+            el = [lm.sensor_rows(f"elastic_vel_{p}_{a}").start for a in "xyz"]
+            cv, dv = cv + lm.C[el], dv + lm.D[el]
         for ax, i in AXES.items():
             names.append(f"{p}_{ax}")
             c.append(cv[i])

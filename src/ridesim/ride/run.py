@@ -350,12 +350,31 @@ def _rotations(quat: np.ndarray) -> np.ndarray:
     ], axis=1)
 
 
+def world_velocity(model, sd: np.ndarray, name: str, rot: np.ndarray) -> np.ndarray:
+    """(N, 3) world velocity (m/s) of the point of velocity sensor ``name`` at each row of ``sd``
+    (chassis rotations ``rot``, (N, 3, 3)): the sensor's, plus R times the elastic velocity
+    in body axes where the body adds one (``elastic_vel_<point>_x|y|z``: an FE body's sensor
+    that rides on the core, ridesim.bodies.fe_ritz)."""
+    vel = _sensor(model, sd, name)
+    point = name.removeprefix("vel_")
+    if mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, f"elastic_vel_{point}_x") < 0:
+        return vel
+    elastic = np.column_stack([_sensor(model, sd, f"elastic_vel_{point}_{a}")[:, 0] for a in "xyz"])
+    return vel + np.einsum("nij,nj->ni", rot, elastic)
+
+
+def initial_velocity(model, s0: np.ndarray, name: str) -> np.ndarray:
+    """world_velocity of sensor ``name`` from one row of sensordata ``s0`` (the run's start)."""
+    return world_velocity(model, s0[None], name, _rotations(_sensor(model, s0[None], "chassis_quat")))[0]
+
+
 def _acceleration(model, sd: np.ndarray, name: str, v0: np.ndarray, dt: float, rot: np.ndarray) -> np.ndarray:
-    """Chassis-axes acceleration (gravity excluded) from a world-velocity sensor: R^T dv/dt.
+    """Chassis-axes acceleration (gravity excluded) from a velocity sensor: R^T dv/dt of its
+    point's world velocity (``world_velocity``).
 
     dv/dt over each step is the integrator's own acceleration; v0 is the velocity at t = 0.
     """
-    vel = _sensor(model, sd, name)
+    vel = world_velocity(model, sd, name, rot)
     acc = np.diff(np.vstack([v0, vel]), axis=0) / dt
     return np.einsum("nji,nj->ni", rot, acc)
 
@@ -472,7 +491,7 @@ def postprocess(prep: PreparedRun, sd: np.ndarray, vehicle: Vehicle) -> RunResul
                        "--timestep")
     seats = [model.sensor(i).name.removeprefix("vel_") for i in range(model.nsensor)
              if model.sensor(i).name.startswith("vel_seat_")]  # seat surfaces (ridesim.seats): seat_<position>
-    v0 = {n: prep.initial_sensors[model.sensor(n).adr[0]: model.sensor(n).adr[0] + 3] for n in
+    v0 = {n: initial_velocity(model, prep.initial_sensors, n) for n in
           [f"vel_{p}" for p in POSITIONS + tuple(seats)] + [f"vel_wheel_{c}" for c, _, _ in builder.CORNERS]}
     dt = spec.timestep_s
     rot = _rotations(_sensor(model, sd, "chassis_quat"))
