@@ -17,6 +17,7 @@ exact integrals of the piecewise-linear interpolant of the integrand
 
 from __future__ import annotations
 
+import functools
 import math
 from typing import NamedTuple
 
@@ -316,8 +317,17 @@ def apply_weighting(t, x, name: str) -> np.ndarray:
     slowest_decay = float(np.min(-np.roots(a).real))  # 1/s, all poles stable
     pad = int(math.ceil(25.0 / (slowest_decay * h)))
     n_fft = _next_fast_len(x.size + pad)
-    spectrum = rfft(x, n_fft) * _response(name, rfftfreq(n_fft, h))
+    spectrum = rfft(x, n_fft) * _bin_response(name, n_fft, h)
     return irfft(spectrum, n_fft)[: x.size]
+
+
+@functools.lru_cache(maxsize=16)
+def _bin_response(name: str, n_fft: int, h: float) -> np.ndarray:
+    """_response at the rfft bins of n_fft samples h s apart (read-only): a run's positions
+    share one (8 FFT filters, one response)."""
+    out = _response(name, rfftfreq(n_fft, h))
+    out.flags.writeable = False
+    return out
 
 
 # ---------------------------------------------------------------------------

@@ -481,7 +481,7 @@ def postprocess(prep: PreparedRun, sd: np.ndarray, vehicle: Vehicle) -> RunResul
     model, spec = prep.model, prep.spec
     t = (np.arange(prep.nstep) + 1) * spec.timestep_s
     bad = ~np.all(np.isfinite(sd), axis=1)
-    viol = link_violation(prep, np.where(bad[:, None], 0.0, sd))
+    viol = link_violation(prep, np.where(bad[:, None], 0.0, sd) if bad.any() else sd)  # (a copy only when needed)
     runaway = bad | (viol > MAX_LINK_VIOLATION_M)
     if runaway.any():
         i = int(np.argmax(runaway))
