@@ -2,6 +2,7 @@
 
 The handler goes in before the command's modules load (numpy, scipy: ~0.7 s), so a Ctrl-C
 then is the same one line and exit code 130 as a Ctrl-C during the work, not a traceback."""
+import gc
 import sys
 
 from ridesim import interrupts
@@ -14,7 +15,11 @@ def run() -> int:
     except KeyboardInterrupt:
         print("ridesim: interrupted; no output was written", file=sys.stderr)
         return interrupts.exit_code()
-    return main()
+    rc = main()
+    # the command is done and its files closed: the interpreter's teardown need not walk what it
+    # built for cycles (the exit of a 20 s run: ~70 -> ~20 ms)
+    gc.freeze()
+    return rc
 
 
 if __name__ == "__main__":
