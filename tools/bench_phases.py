@@ -67,10 +67,13 @@ for phase, (mod, attr) in wrapped.items():
     if hasattr(owner, name):
         wrap(phase, owner, name)
 t0, c0 = time.perf_counter(), time.process_time()
-rc = ridesim.cli.main(sys.argv[3:])
+out_json = sys.argv[2]
+sys.argv = ["ridesim"] + sys.argv[3:]
+import ridesim.__main__
+rc = ridesim.__main__.run()  # as the ridesim script runs it
 spent["command"], cpu["command"] = time.perf_counter() - t0, time.process_time() - c0
 spent["import"], cpu["import"] = t_imported - T0, c_imported - C0
-with open(sys.argv[2], "w") as fh:
+with open(out_json, "w") as fh:
     json.dump({"t_script": t_script, "t_end": time.time(), "spent": spent, "cpu": cpu, "rc": rc}, fh)
 """
 
