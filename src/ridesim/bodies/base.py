@@ -27,6 +27,17 @@ if TYPE_CHECKING:
     from ridesim.vehicle.reader import Vehicle
 
 MM = 1e-3  # mm -> m, the vehicle file's length unit in MuJoCo's (ridesim.vehicle.reader.MM; this package sits below it)
+# a sensor point's elastic velocity (m/s, body axes), where a body source reads it off its DOFs
+# instead of carrying the point on a body of its own (an FE sensor on the core: fe_ritz)
+ELASTIC_VELOCITY = "elastic_vel_{point}_{axis}"
+
+
+def elastic_velocity_sensors(model: mujoco.MjModel, point: str) -> list[str]:
+    """The three ELASTIC_VELOCITY sensors (x, y, z) of ``point`` in a compiled model; [] if none."""
+    import mujoco
+
+    names = [ELASTIC_VELOCITY.format(point=point, axis=a) for a in "xyz"]
+    return names if mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, names[0]) >= 0 else []
 
 
 class Models(Protocol):

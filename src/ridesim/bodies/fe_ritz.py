@@ -39,7 +39,7 @@ import mujoco
 import numpy as np
 
 from ridesim.bodies import fe_modes
-from ridesim.bodies.base import MM, Build, Models, Part, body_key, cache_key, core_less
+from ridesim.bodies.base import ELASTIC_VELOCITY, MM, Build, Models, Part, body_key, cache_key, core_less
 from ridesim.bodies.fe_modes import FEError
 
 if TYPE_CHECKING:
@@ -280,7 +280,7 @@ class FEPart(Part):
                 for i, coef in enumerate(row):
                     if coef != 0.0:
                         t.wrap_joint(f"fe_coord_{i + 1}", float(coef))
-                s.add_sensor(name=f"elastic_vel_{name}_{axis}", type=mujoco.mjtSensor.mjSENS_TENDONVEL,
+                s.add_sensor(name=ELASTIC_VELOCITY.format(point=name, axis=axis), type=mujoco.mjtSensor.mjSENS_TENDONVEL,
                              objtype=mujoco.mjtObj.mjOBJ_TENDON, objname=t.name)
 
     def axes(self) -> dict[int, np.ndarray]:

@@ -47,6 +47,7 @@ import mujoco
 import numpy as np
 
 from ridesim import blas, tyres
+from ridesim.bodies.base import elastic_velocity_sensors
 from ridesim.ride import metrics, run as ride
 from ridesim import roads
 from ridesim.errors import UserError
@@ -537,8 +538,7 @@ def matrix_outputs(lm: LinearModel) -> dict[str, float]:
     accelerations and metrics."""
     prep, model = lm.prep, lm.model
     names = [f"vel_{p}" for p in ride.POSITIONS] + ["chassis_quat"] + [f"tyre_load_{c}" for c in CORNER_NAMES]
-    names += [f"elastic_vel_{p}_{a}" for p in ride.POSITIONS for a in "xyz"
-              if mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, f"elastic_vel_{p}_{a}") >= 0]
+    names += [n for p in ride.POSITIONS for n in elastic_velocity_sensors(model, p)]
     rows = np.concatenate([np.arange(lm.sensor_rows(n).start, lm.sensor_rows(n).stop) for n in names])
     sd = np.zeros((prep.nstep, model.nsensordata))
     du = lm.road_deviation()

@@ -30,9 +30,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import mujoco
 import numpy as np
 
+from ridesim.bodies.base import elastic_velocity_sensors
 from ridesim.ride import metrics
 from ridesim import roads
 from ridesim.linear.model import CORNER_NAMES, Harmonic, LinearModel, Validity, _CORNER_RE
@@ -95,8 +95,8 @@ def output_rows(lm: LinearModel) -> tuple[list[str], np.ndarray, np.ndarray, np.
     for p in POSITIONS:
         rows = lm.sensor_rows(f"vel_{p}")
         cv, dv = rot.T @ lm.C[rows], rot.T @ lm.D[rows]
-        if mujoco.mj_name2id(lm.model, mujoco.mjtObj.mjOBJ_SENSOR, f"elastic_vel_{p}_x") >= 0:  # ride.run.world_velocity
-            el = [lm.sensor_rows(f"elastic_vel_{p}_{a}").start for a in "xyz"]
+        el = [lm.sensor_rows(n).start for n in elastic_velocity_sensors(lm.model, p)]  # as ride.run.world_velocity
+        if el:
             cv, dv = cv + lm.C[el], dv + lm.D[el]
         for ax, i in AXES.items():
             names.append(f"{p}_{ax}")

@@ -18,6 +18,7 @@ from mujoco import rollout
 
 from ridesim import blas, inputs, interrupts, mjlog, notes, powertrain, tyres
 from ridesim.vehicle import bounds
+from ridesim.bodies.base import elastic_velocity_sensors
 from ridesim.errors import UserError
 from ridesim.model import builder, bushing_step, solver, statics
 from ridesim.ride.result import RunResult
@@ -353,13 +354,13 @@ def _rotations(quat: np.ndarray) -> np.ndarray:
 def world_velocity(model, sd: np.ndarray, name: str, rot: np.ndarray) -> np.ndarray:
     """(N, 3) world velocity (m/s) of the point of velocity sensor ``name`` at each row of ``sd``
     (chassis rotations ``rot``, (N, 3, 3)): the sensor's, plus R times the elastic velocity
-    in body axes where the body adds one (``elastic_vel_<point>_x|y|z``: an FE body's sensor
+    in body axes where the body adds one (bodies.base.ELASTIC_VELOCITY: an FE body's sensor
     that rides on the core, ridesim.bodies.fe_ritz)."""
     vel = _sensor(model, sd, name)
-    point = name.removeprefix("vel_")
-    if mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, f"elastic_vel_{point}_x") < 0:
+    names = elastic_velocity_sensors(model, name.removeprefix("vel_"))
+    if not names:
         return vel
-    elastic = np.column_stack([_sensor(model, sd, f"elastic_vel_{point}_{a}")[:, 0] for a in "xyz"])
+    elastic = np.column_stack([_sensor(model, sd, n)[:, 0] for n in names])
     return vel + np.einsum("nij,nj->ni", rot, elastic)
 
 
