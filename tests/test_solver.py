@@ -35,7 +35,7 @@ def test_the_other_solver_steps_the_same_run(car):
     assert picked == (mujoco.mjtSolver.mjSOL_PGS if car == "mcpherson+five_link" else mujoco.mjtSolver.mjSOL_NEWTON)
     other = copy.deepcopy(prep.model)
     if picked == mujoco.mjtSolver.mjSOL_PGS:
-        other.opt.solver, other.opt.tolerance, other.opt.iterations = mujoco.mjtSolver.mjSOL_NEWTON, 1e-10, 50
+        solver.use_newton(other.opt)
     else:
         other.opt.solver, other.opt.tolerance = mujoco.mjtSolver.mjSOL_PGS, solver.TOLERANCE
         other.opt.iterations = solver.PGS_ITERATIONS

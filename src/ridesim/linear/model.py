@@ -51,7 +51,7 @@ from ridesim.bodies.base import elastic_velocity_sensors
 from ridesim.ride import metrics, run as ride
 from ridesim import roads
 from ridesim.errors import UserError
-from ridesim.model import builder
+from ridesim.model import builder, solver
 from ridesim.powertrain import assembly as powertrain, layout as powertrain_layout
 from ridesim.seats import layout as seat
 from ridesim.vehicle.reader import Vehicle
@@ -164,8 +164,10 @@ def flat_controls(prep: ride.PreparedRun) -> np.ndarray:
 
 def linearise(prep: ride.PreparedRun, eps: float = FD_EPS) -> LinearModel:
     """Linearise a prepared run at its start, with the tyres' inputs at their flat-road values (and
-    the rigid rings' road frames level, at their start positions: their tilts as inputs)."""
+    the rigid rings' road frames level, at their start positions: their tilts as inputs). Through
+    Newton's solve (model.solver.use_newton), as the statics are: a run may step with PGS."""
     model = prep.model
+    solver.use_newton(model.opt)
     data = mujoco.MjData(model)
     mujoco.mj_setState(model, data, prep.initial_state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
     u0 = flat_controls(prep)

@@ -34,7 +34,7 @@ import mujoco
 import numpy as np
 
 from ridesim import bodies, powertrain, tyres
-from ridesim.model import elements, meshes
+from ridesim.model import elements, meshes, solver
 from ridesim.model.loads import GRAVITY, static_load
 from ridesim.vehicle import bounds
 from ridesim.vehicle.reader import Axle, Vehicle, si, si_rate
@@ -112,9 +112,7 @@ class _Builder:
         opt = s.option
         opt.timestep = timestep(self.v) if self.with_suspension else TIMESTEP_S
         opt.integrator = integrator(self.v) if self.with_suspension else mujoco.mjtIntegrator.mjINT_EULER
-        opt.solver = mujoco.mjtSolver.mjSOL_NEWTON
-        opt.iterations = 50
-        opt.tolerance = 1e-10
+        solver.use_newton(opt)  # a run may step with PGS (solver.choose)
         opt.gravity = [0.0, 0.0, -GRAVITY]
         # nothing collides (the tyres are actuators on the road profile): skip collision
         opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT

@@ -21,6 +21,15 @@ import mujoco
 
 TOLERANCE = 1e-16  # PGS stops when a sweep improves its cost by less than this (relative)
 PGS_ITERATIONS = 100  # sweeps at most (11 on the built-in car, 37 on sla_sedan's 20 rows)
+NEWTON_TOLERANCE = 1e-10  # the builder's Newton settings (statics, linear model, and runs with many rows)
+NEWTON_ITERATIONS = 50
+
+
+def use_newton(opt) -> None:
+    """Set an MjOption (a spec's or a compiled model's) to the builder's Newton solver."""
+    opt.solver = mujoco.mjtSolver.mjSOL_NEWTON
+    opt.iterations = NEWTON_ITERATIONS
+    opt.tolerance = NEWTON_TOLERANCE
 
 
 def uses_pgs(nv: int, nefc: int) -> bool:
