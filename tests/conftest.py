@@ -76,11 +76,14 @@ def default_run(builtin):
 
 @pytest.fixture(scope="session")
 def quick_report(tmp_path_factory):
-    """`ridesim report --quick --json` once per session: (folder, JSON summary). About 10 s: the
-    report runs every analysis it shows (its quickest form), which is what its tests check."""
+    """`ridesim report --quick --json` once per session: (folder, JSON summary). About 15 s: the
+    report runs every analysis it shows (its quickest form), which is what its tests check. On
+    the serial executor (the same numbers: tests/test_sweep.py; a pool of worker processes would
+    contend with pytest-xdist's other worker for the cores; the report's default, processes, runs
+    in tests/test_double_wishbone.py)."""
     import json
 
     out = tmp_path_factory.mktemp("report") / "rep"
-    r = run_cli("report", "-o", out, "--quick", "--json", timeout=600)
+    r = run_cli("report", "-o", out, "--quick", "--json", "--executor", "serial", timeout=600)
     assert r.returncode == 0, r.stderr
     return out, json.loads(r.stdout)
