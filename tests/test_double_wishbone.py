@@ -449,11 +449,15 @@ def test_every_command_runs_on_the_sla_example(cli, tmp_path):
 
 
 def test_ride_design_matrix_and_report_run_on_the_sla_example(cli, tmp_path):
+    """The report on its default executor (processes) with runs of 0.3 s (what is checked is that
+    the whole study and its page run on a double-wishbone car, not the ride numbers; the quick
+    report's own length is tested on the built-in car, tests/test_design_ride.py)."""
     v = str(EXAMPLE)
     r = cli("design-matrix", "--kind", "ride", "--axle", "front", "--dps", "9,21", "--duration", "0.6",
             "--json", "--vehicle", v, cwd=tmp_path)
     assert r.returncode == 0, r.stderr
-    r = cli("report", "-o", tmp_path / "report", "--quick", "--vehicle", v, cwd=tmp_path, timeout=300)
+    r = cli("report", "-o", tmp_path / "report", "--quick", "--duration", "0.3", "--vehicle", v, cwd=tmp_path,
+            timeout=300)
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "report" / "index.html").stat().st_size > 1000
 

@@ -350,8 +350,6 @@ def _leaves(d, prefix=""):
 def test_every_number_has_a_bound_that_is_enforced(builtin):
     """Every number of the built-in car's file, pushed past its bound (its field's, where it
     has one, else the reader's own, never beyond 1e9), is refused naming its key path."""
-    import copy
-
     import tomli_w
 
     from ridesim.vehicle import reference
@@ -360,26 +358,24 @@ def test_every_number_has_a_bound_that_is_enforced(builtin):
     leaves = list(_leaves(doc))
     assert len(leaves) > 60
     tabled = 0
-    for path, _, _ in leaves:
+    for path, node, key in leaves:
         b = reference.bound(path)
         bad = [1e12, -1e12]
         if b is not None:
             tabled += 1
-            value = np.ravel(dict(_pairs(doc))[path])
+            value = np.ravel(node[key])
             assert b.lo <= value.min() and value.max() <= b.hi, path  # the built-in car is inside
             bad += [b.hi + abs(b.hi) + 1.0, b.lo - abs(b.lo) - 1.0]
-        for x in bad:
-            mutated = copy.deepcopy(doc)
-            node, key = next((n, k) for p, n, k in _leaves(mutated) if p == path)
-            node[key] = [x] + node[key][1:] if isinstance(node[key], list) else x
+        good = node[key]
+        for x in bad:  # the one number changed in place (not a copy of the whole document each time), then put back
+            node[key] = [x] + good[1:] if isinstance(good, list) else x
             where = path.split(".tir.")[0] + ".tir: " if ".tir." in path else f"{path}: found"  # .tir keys: [SECTION] KEY
-            with pytest.raises(UserError, match=re.escape(f"bad.toml: {where}")):
-                vehicle.parse(tomli_w.dumps(mutated), "bad.toml")
+            try:
+                with pytest.raises(UserError, match=re.escape(f"bad.toml: {where}")):
+                    vehicle.parse(tomli_w.dumps(doc), "bad.toml")
+            finally:
+                node[key] = good
     assert tabled > 50
-
-
-def _pairs(doc):
-    return ((p, n[k]) for p, n, k in _leaves(doc))
 
 
 def test_docs_state_the_bounds():

@@ -42,16 +42,19 @@ def seated(plain_text, tmp_path_factory):
     return path, vehicle.load(path)
 
 
-def _rigid_floor_response(s: CushionSeat, f: float, dt: float = 1e-4, periods: int = 12) -> complex:
+def _rigid_floor_response(s: CushionSeat, f: float, dt: float = 1e-4) -> complex:
     """x_seat / x_floor of the MuJoCo seat on a rigid floor moving A sin(2 pi f t), in the floor's
     frame: the floor's acceleration a_f enters as gravity -g - a_f (set at each step's midpoint; RK4),
-    the seat surface's travel q on its slide is relative, x_seat = x_floor + q (last 4 periods)."""
+    the seat surface's travel q on its slide is relative, x_seat = x_floor + q (last 4 periods).
+    12 periods, but at most 4 after 2 s: the start's transient is gone after ~1 s whatever f (at
+    1 Hz, 6 periods give the closed form to 6e-10, 12 to 5e-10; measured)."""
     spec = mujoco.MjSpec()
     spec.option.timestep, spec.option.integrator = dt, mujoco.mjtIntegrator.mjINT_RK4
     s.add(spec, spec.worldbody, "driver")
     model = spec.compile()
     data = mujoco.MjData(model)
     amp, w = 1e-3, 2 * np.pi * f
+    periods = min(12, 4 + int(np.ceil(2.0 * f)))
     n = int(round(periods / (f * dt)))
     t = np.arange(1, n + 1) * dt
     q = np.empty(n)

@@ -128,14 +128,17 @@ def test_worker_results_are_checked():
 # ---------------------------------------------------------------------------------------
 # the store: rerun skips, kill -9 and Ctrl-C leave it consistent
 # ---------------------------------------------------------------------------------------
-def _sweep_args(tmp_path, *extra, points: int = 8):
-    return ["sweep", "--param", f"axles.front.spring.rate_n_per_mm=20:30:{points}", "--output", "rmsi_mean.vip",
+POINTS = 6  # of the interrupted sweeps: few, so that their reruns are short
+
+
+def _sweep_args(tmp_path, *extra):
+    return ["sweep", "--param", f"axles.front.spring.rate_n_per_mm=20:30:{POINTS}", "--output", "rmsi_mean.vip",
             "--duration", "0.6", "--store", str(tmp_path / "store"), "-o", str(tmp_path / "res.csv"), *extra]
 
 
-def _sweep_cmd(tmp_path, *extra, points: int = 8):
+def _sweep_cmd(tmp_path, *extra):
     """The sweep as a real process (to be killed); its reruns go through the cli fixture."""
-    return [sys.executable, "-m", "ridesim", *_sweep_args(tmp_path, *extra, points=points)]
+    return [sys.executable, "-m", "ridesim", *_sweep_args(tmp_path, *extra)]
 
 
 def _stored(store: Path) -> list[Path]:
@@ -165,6 +168,7 @@ def _check_complete(tmp_path, tasks_expected: int):
 
 
 def test_kill9_mid_sweep_then_resume_runs_each_once(tmp_path, cli):
+    """Killed once 2 of the POINTS are stored (2 workers, polled every 20 ms): the rerun runs the rest."""
     proc = subprocess.Popen(_sweep_cmd(tmp_path, "--executor", "processes", "--workers", "2"), env=_sweep_env(),
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     try:
@@ -173,27 +177,29 @@ def test_kill9_mid_sweep_then_resume_runs_each_once(tmp_path, cli):
         os.killpg(proc.pid, signal.SIGKILL)  # the sweep and its workers, at once
         proc.wait(timeout=30)
     before = {p.stem: p.read_text() for p in _stored(tmp_path / "store")}
-    assert 2 <= len(before) < 8
+    assert 2 <= len(before) < POINTS
     for text in before.values():
         json.loads(text)
     r = cli(*_sweep_args(tmp_path, "--json"), timeout=300)
     assert r.returncode == 0, r.stderr
     obj = json.loads(r.stdout)
-    assert obj["points"] == 8 and obj["runs"] == 8
-    assert obj["reused"] == len(before) and obj["ran"] == 8 - len(before)  # nothing lost, nothing run twice
-    docs = _check_complete(tmp_path, 8)
+    assert obj["points"] == POINTS and obj["runs"] == POINTS
+    assert obj["reused"] == len(before) and obj["ran"] == POINTS - len(before)  # nothing lost, nothing run twice
+    docs = _check_complete(tmp_path, POINTS)
     for k, text in before.items():
         assert (tmp_path / "store" / f"{k}.json").read_text() == text  # finished runs were not redone
     # a third run does nothing at all
     r = cli(*_sweep_args(tmp_path, "--json"))
     obj = json.loads(r.stdout)
-    assert (obj["reused"], obj["ran"]) == (8, 0)
+    assert (obj["reused"], obj["ran"]) == (POINTS, 0)
     assert {row["key"]: row["rmsi_mean.vip"] for row in obj["rows"]} == {
         k: d["outputs"]["rmsi_mean.vip"] for k, d in docs.items()}
 
 
 def test_ctrl_c_leaves_store_consistent_and_says_how_to_resume(tmp_path, cli):
-    proc = subprocess.Popen(_sweep_cmd(tmp_path, "--executor", "serial", points=12), env=_sweep_env(),
+    """The interrupt, sent once the first of the POINTS is stored (polled every 20 ms), lands long
+    before the last (serial: a ride run a point); the rerun runs the rest."""
+    proc = subprocess.Popen(_sweep_cmd(tmp_path, "--executor", "serial"), env=_sweep_env(),
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
     try:
         _wait_for_runs(tmp_path / "store", 1, proc)
@@ -206,11 +212,11 @@ def test_ctrl_c_leaves_store_consistent_and_says_how_to_resume(tmp_path, cli):
     assert "run the same command again to resume" in err
     assert str(tmp_path / "store") in err
     n = len(_stored(tmp_path / "store"))
-    assert 1 <= n < 12  # 12 points: the interrupt, sent once the first is stored, lands long before the last
-    r = cli(*_sweep_args(tmp_path, "--json", points=12), timeout=300)
+    assert 1 <= n < POINTS
+    r = cli(*_sweep_args(tmp_path, "--json"), timeout=300)
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout)["reused"] == n
-    _check_complete(tmp_path, 12)
+    _check_complete(tmp_path, POINTS)
 
 
 def test_store_ignores_debris_and_foreign_files(tmp_path):
