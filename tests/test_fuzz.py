@@ -111,11 +111,11 @@ def test_mutated_vehicle_files(car_text, tmp_path):
     for case, label in random.Random(SEED).sample(accepted, N_FULL_CHECKS):
         r = run_main("vehicle", "check", "car.toml", cwd=case)
         _check_outcome(r, case, ["car.toml", "out.csv"], label)
-        if r.returncode == 0:  # what check accepts, runs (0.6 s: the command against the library, not the ride)
-            r = run_main("simulate", "--vehicle", "car.toml", "--duration", "0.6", "-o", "run.npz", "--json", cwd=case)
+        if r.returncode == 0:  # what check accepts, runs
+            r = run_main("simulate", "--vehicle", "car.toml", "--duration", "1.0", "-o", "run.npz", "--json", cwd=case)
             assert r.returncode == 0, (label, r.stderr)
             assert json.loads(r.stdout)["rmsi_mean"]["vip"] > 0
-            direct = ride.simulate(vehicle.load(case / "car.toml"), ride.RunSpec(duration_s=0.6))
+            direct = ride.simulate(vehicle.load(case / "car.toml"), ride.RunSpec(duration_s=1.0))
             assert json.loads(r.stdout)["rmsi_mean"] == pytest.approx(direct.rmsi_means(), rel=1e-12), label
             ran += 1
     assert ran >= 1
