@@ -6,6 +6,7 @@ One module per subcommand (its ``cmd_*`` function and its ``add_parser``); what 
 from __future__ import annotations
 
 import argparse
+import functools
 import sys
 
 from ridesim import __version__
@@ -18,7 +19,10 @@ COMMANDS = (kinematics, hardpoints, index, generate, modal, design_matrix, desig
             linear, report, road, vehicle, body, correlate, rig, mount)
 
 
+@functools.lru_cache(maxsize=1)
 def build_parser() -> argparse.ArgumentParser:
+    """The ``ridesim`` parser, built once per process (~10 ms: 19 commands' options); parse_args
+    leaves it as it was, so a process that runs several commands (the tests) reuses it."""
     p = _Parser(prog="ridesim", description="Full-vehicle ride simulation and "
                                 "axiomatic suspension design on MuJoCo.")
     p.add_argument("--version", action=_Version, nargs=0,
