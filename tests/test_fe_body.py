@@ -4,7 +4,7 @@
 - a beam-frame car body (ridesim.examples.fe_frame) written as NPZ and as OP2 + BDF (pyNastran;
   rear grids in a rotated local system, mm-t-s units), imported: every kept mode's
   compiled-model frequency within 1 % of the frame's own eigensolve, MAC >= 0.95 at the
-  attachment and sensor nodes; the same from free vibration of the compiled model (one
+  attachment nodes; the same from free vibration of the compiled model (one
   mode excited at a time: period, shape and decay); mass, CG and inertia within 0.5 %;
 - the built-in lumped body exported (`ridesim body export-npz`) and brought back as an
   FE body: the paper's ride test gives the lumped car's mean RMSI within 1 % on the rigid
@@ -149,6 +149,40 @@ def test_a_sensor_on_the_core_reads_its_node_s_elastic_motion(frame, files):
             want = frame.phi[mid - 1][plan.point_node[f"sensors.{s}"], :3]
             got = [data.ten_length[model.tendon(f"elastic_{s}_{a}").id] for a in "xyz"]
             assert np.allclose(got, want, rtol=1e-9, atol=1e-12 * np.abs(frame.phi[mid - 1]).max()), (mid, s)
+
+
+def test_the_run_s_velocity_of_a_sensor_on_the_core_is_its_point_s(files):
+    """ride.run.world_velocity of such a sensor (the site's velocity plus R times its node's elastic
+    velocity) against a central difference of where the point is (the site plus R times its node's
+    elastic displacement) along a random velocity of the whole car, modal DOFs included (at the
+    undeformed state, where the core's turn times the deflection, which the run leaves out, is 0)."""
+    v = vehicle.load(files / "npz.toml")
+    model = ride.prepare(v, ride.RunSpec(duration_s=0.3)).model
+    plan = fe_ritz.plan(v, builder)
+    on_core = [s for s in v.sensors if plan.point_node[f"sensors.{s}"] in plan.sensor_nodes]
+    rng = np.random.default_rng(7)
+    data = mujoco.MjData(model)
+    data.qpos[:] = model.qpos0
+    data.qvel[:] = rng.normal(0.0, 0.05, model.nv)
+    mujoco.mj_forward(model, data)
+    rot = ride._rotations(ride._sensor(model, data.sensordata[None], "chassis_quat"))
+
+    def where(q, s):
+        d = mujoco.MjData(model)
+        d.qpos[:] = q
+        mujoco.mj_kinematics(model, d)
+        mujoco.mj_tendon(model, d)
+        u = [d.ten_length[model.tendon(f"elastic_{s}_{a}").id] for a in "xyz"]
+        return d.site(f"sensor_{s}").xpos + d.body("chassis").xmat.reshape(3, 3) @ np.array(u)
+
+    eps = 1e-6
+    for s in on_core:
+        qp, qm = model.qpos0.copy(), model.qpos0.copy()
+        mujoco.mj_integratePos(model, qp, data.qvel, eps)
+        mujoco.mj_integratePos(model, qm, data.qvel, -eps)
+        fd = (where(qp, s) - where(qm, s)) / (2 * eps)
+        got = ride.world_velocity(model, data.sensordata[None], f"vel_{s}", rot)[0]
+        assert np.abs(got - fd).max() < 1e-6 * np.abs(fd).max(), (s, got, fd)
 
 
 @pytest.mark.parametrize("kind", ["npz", "op2"])

@@ -3,6 +3,7 @@ input, F_x = -F_n0 beta to first order, against the analytic force, the nonlinea
 the bilinear validity check; design-matrix --method linear refused in one line."""
 from __future__ import annotations
 
+import copy
 import json
 
 import mujoco
@@ -11,6 +12,7 @@ import pytest
 
 import iso_runs
 from ridesim.linear import model as linear
+from ridesim.model import solver
 from ridesim import tyres
 from ridesim.ride import run as ride
 from ridesim.tyres import ring_mjcf as ring
@@ -49,9 +51,11 @@ def test_tilt_input_turns_the_normal_force_f_x_is_minus_f_n0_beta(bar01):
 
 def test_one_step_differences_are_mjd_transition_fd_s(bar01):
     """The tilt columns' procedure (linear._step_change: one step of a copy of the operating point,
-    central difference in the tangent space) applied to a control gives mjd_transitionFD's B column."""
+    central difference in the tangent space) applied to a control gives mjd_transitionFD's B column
+    (through Newton's solve, as linearise takes it: a PGS step's last digits move a 1e-6 difference)."""
     lm = linear.linearise(bar01)
-    m = lm.model
+    m = copy.copy(lm.model)
+    solver.use_newton(m.opt)
     data = mujoco.MjData(m)
     mujoco.mj_setState(m, data, bar01.initial_state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
     ride.set_inputs(m, data, bar01.control[0, 0])

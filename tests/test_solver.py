@@ -43,3 +43,31 @@ def test_the_other_solver_steps_the_same_run(car):
     b = ride.execute(ride.PreparedRun(**{**prep.__dict__, "model": other}))
     assert np.all(np.isfinite(a)) and np.all(np.isfinite(b))
     assert np.max(np.abs(a - b)) / np.max(np.abs(a)) < AGREE
+    # each sensor against its own peak (velocities, loads, angles: 6e-8 measured, a near-zero
+    # lateral velocity), and the run's figures themselves
+    peak = np.maximum(np.max(np.abs(a), axis=0), 1e-3)
+    assert np.max(np.max(np.abs(a - b), axis=0) / peak) < 1e-5
+    # the figures: where PGS was picked, Newton's within 1e-8 (measured 1e-10); where Newton was
+    # picked (20 rows), PGS converges more slowly, 7e-7 off in x (the reason it is not picked there)
+    ra, rb = ride.postprocess(prep, a, v), ride.postprocess(prep, b, v)
+    tol = 1e-8 if picked == mujoco.mjtSolver.mjSOL_PGS else 1e-5
+    for axis in ("z", "x"):
+        for p, want in ra.rmsi_mean(axis).items():
+            assert abs(rb.rmsi_mean(axis)[p] / want - 1) < tol, (axis, p)
+
+
+def test_the_linear_model_linearises_through_newton_and_leaves_the_run_as_it_was():
+    """The built-in car steps with PGS; its linearisation goes through Newton on a copy, so the
+    prepared run still steps with PGS afterwards (and gives the same record)."""
+    from ridesim.linear import model as linear
+
+    prep = ride.prepare(vehicle.load(None), ride.RunSpec(duration_s=0.3))
+    before = ride.execute(prep)
+    lm = linear.linearise(prep)
+    assert prep.model.opt.solver == mujoco.mjtSolver.mjSOL_PGS and prep.model.opt.tolerance == solver.TOLERANCE
+    assert np.array_equal(ride.execute(prep), before)
+    newton = copy.copy(prep.model)  # the same run, its model set to Newton before: the same A, B, C, D
+    solver.use_newton(newton.opt)
+    lm_newton = linear.linearise(ride.PreparedRun(**{**prep.__dict__, "model": newton}))
+    for m in ("A", "B", "C", "D"):
+        assert np.array_equal(getattr(lm, m), getattr(lm_newton, m)), m

@@ -169,6 +169,11 @@ def test_cam_on_long_level_road_works_only_near_relief(offset):
     assert np.all(w[x < 19.0] == -0.002) and np.all(w[x > 46.0] == 0.002)
     assert w[np.argmin(np.abs(x - 20.005 + offset))] > 0.0  # the cleat lifts the cam above it
     assert np.array_equal(_cam_heights(dx, np.full(1000, 0.003), a, b, c, offset), np.full(1000, 0.003))
+    edges = [np.r_[0.01, np.zeros(4000)], np.r_[np.zeros(4000), 0.01], np.r_[np.zeros(3999), 0.01, 0.0],
+             np.r_[0.0, 0.01, np.zeros(3998)], cleat(x[:200], start=0.1)]  # relief at either end; a grid inside a reach
+    for h in edges:
+        for off in (offset, 0.45, -0.45):  # |offset| > a too
+            assert np.max(np.abs(_cam_heights(dx, h, a, b, c, off) - _cam_heights_on(dx, h, a, b, c, off))) <= 1e-15
 
 
 def test_random_road_bounds_and_size():

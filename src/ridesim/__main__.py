@@ -16,8 +16,9 @@ def run() -> int:
         print("ridesim: interrupted; no output was written", file=sys.stderr)
         return interrupts.exit_code()
     rc = main()
-    # the command is done and its files closed: the interpreter's teardown need not walk what it
-    # built for cycles (the exit of a 20 s run: ~70 -> ~20 ms)
+    # the command is done and its files closed (every output goes through files.atomic_path and is
+    # closed there; an object left in a cycle is not finalised now): the interpreter's teardown need
+    # not walk what it built for cycles (the exit of a 20 s run: ~70 -> ~20 ms)
     gc.freeze()
     return rc
 

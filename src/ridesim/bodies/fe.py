@@ -1,7 +1,7 @@
 """The body from the user's own FE modes (``[body.flex] source = "fe"``; docs/fe-body.md).
 
 The modes come from an NPZ file or Nastran OP2 + BDF (fe_modes.py); in MuJoCo they are
-modal DOFs with the attachment and sensor nodes tied to them (fe_ritz.py). Here: the
+modal DOFs with the attachment nodes tied to them (fe_ritz.py). Here: the
 ``[body.flex]`` keys, the body's rigid properties (from the FE masses), and its modes
 compared with the FE file's.
 """
@@ -83,7 +83,7 @@ class FEMode:
     mode: int  # the FE file's mode number
     fe_hz: float
     model_hz: float  # from the compiled body model (constrained eigenproblem)
-    mac: float  # model shape vs FE shape: translations at the attachment and sensor nodes along their slides
+    mac: float  # model shape vs FE shape: translations at the attachment nodes (and the sensors on them) along their slides
     damping_ratio: float
 
     def row(self) -> dict:
@@ -172,12 +172,13 @@ class FESource(BodySource):
         # the slides its parts need
         fe = np.stack([[plan.kept.phi[j][plan.point_node[k], :3] for k in points] for j in range(len(elastic))])
         mask = np.array([on_node[k] for k in points], float)[None, :, None]
-        shapes = fe * np.sign(np.einsum("mpi,mpi->m", fe * mask, shapes))[:, None, None]
+        sign = np.sign(np.einsum("mpi,mpi->m", fe * mask, shapes))
+        shapes = fe * np.where(sign == 0, 1.0, sign)[:, None, None]  # (a mode the node bodies do not see: as filed)
         return point_shapes(points, np.sqrt(w2[elastic]) / (2 * np.pi), shapes)
 
     def modes_text(self, modes: list[FEMode]) -> str:
-        lines = ["Free-free body modes: the FE file's against the generated model's (MAC at the attachment and "
-                 "sensor nodes)", f"{'mode':>4} {'FE Hz':>9} {'model Hz':>9} {'diff':>8} {'MAC':>6} {'damping':>8}"]
+        lines = ["Free-free body modes: the FE file's against the generated model's (MAC at the attachment "
+                 "nodes)", f"{'mode':>4} {'FE Hz':>9} {'model Hz':>9} {'diff':>8} {'MAC':>6} {'damping':>8}"]
         for m in modes:
             lines.append(f"{m.mode:4d} {m.fe_hz:9.3f} {m.model_hz:9.3f} {100 * (m.model_hz / m.fe_hz - 1):+7.3f}% "
                          f"{m.mac:6.4f} {m.damping_ratio:8.3f}")
@@ -186,7 +187,7 @@ class FESource(BodySource):
     def modes_table(self, modes: list[FEMode]) -> ModesTable:
         rows = [[m.mode, f"{m.fe_hz:.3f}", f"{m.model_hz:.3f}", f"{100 * (m.model_hz / m.fe_hz - 1):+.3f} %",
                  f"{m.mac:.4f}", f"{m.damping_ratio:.3f}"] for m in modes]
-        return ModesTable(["FE mode", "FE Hz", "ridesim Hz", "ridesim vs FE", "MAC at the attachment and sensor nodes",
+        return ModesTable(["FE mode", "FE Hz", "ridesim Hz", "ridesim vs FE", "MAC at the attachment nodes",
                            "damping ratio"], rows,
                           "Table 14: the kept free-free modes of the FE body (vehicle file 'body.flex') against the "
                           "generated model's (MuJoCo mass matrix, stiffness and node constraints)", 1)

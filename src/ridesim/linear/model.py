@@ -39,6 +39,7 @@ it (Validity, bilinear_terms; measured in docs/linear.md).
 """
 from __future__ import annotations
 
+import copy
 import re
 import sys
 from dataclasses import dataclass, field, replace
@@ -165,8 +166,9 @@ def flat_controls(prep: ride.PreparedRun) -> np.ndarray:
 def linearise(prep: ride.PreparedRun, eps: float = FD_EPS) -> LinearModel:
     """Linearise a prepared run at its start, with the tyres' inputs at their flat-road values (and
     the rigid rings' road frames level, at their start positions: their tilts as inputs). Through
-    Newton's solve (model.solver.use_newton), as the statics are: a run may step with PGS."""
-    model = prep.model
+    Newton's solve (model.solver.use_newton), as the statics are, on a copy of the run's model (which
+    may step with PGS: it is left as it was)."""
+    model = copy.copy(prep.model)
     solver.use_newton(model.opt)
     data = mujoco.MjData(model)
     mujoco.mj_setState(model, data, prep.initial_state, mujoco.mjtState.mjSTATE_FULLPHYSICS)

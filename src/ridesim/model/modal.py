@@ -2,7 +2,7 @@
 
 The body's source (ridesim.bodies) computes them on the body-only model that the builder
 gives it: the lumped body's against Table 14, an FE body's against its file's (MAC at the
-attachment and sensor nodes); here they are asked for by vehicle.
+attachment nodes); here they are asked for by vehicle.
 """
 from __future__ import annotations
 

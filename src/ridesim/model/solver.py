@@ -8,12 +8,13 @@ the row count; PGS sweeps the rows of the dual (nefc x nefc, after nefc solves w
 factor). Measured on this round's cars (2 cores; rollout, us per step, Newton | PGS): built-in
 car on rings (nv 108, 8 rows) 94 | 70, on the envelope tyre (nv 92) 77 | 49;
 sedan_force_elements (nv 61, 6 rows) 59 | 45; sla_sedan (nv 49, 20 rows) 40 | 45; the tests'
-FE frame (nv 150, 61 rows) 150 | 271. The rule nefc^2 <= nv picks the faster one on each.
+FE frame car (nv 135, 46 rows) 145 | 202. The rule nefc^2 <= nv picks the faster one on each.
 
 Both solve the same convex problem; PGS, stopped at TOLERANCE (no further improvement in
-double precision) within PGS_ITERATIONS, matches Newton's record of a run to 7e-11 (relative,
-every sensor, the built-in car's bar run; 1e-12 on the others): the choice moves no result.
-Statics and the linear model use Newton (the builder's setting); only the stepping switches.
+double precision) within PGS_ITERATIONS, matches Newton's record of the built-in car's bar run
+to 7e-11 of the record's largest value (a tyre load; 6e-8 of the smallest sensor's own peak), its
+mean RMSI to 1e-10: the choice moves no result. Statics and the linear model use Newton (the
+builder's setting); only the stepping switches.
 """
 from __future__ import annotations
 
@@ -43,3 +44,5 @@ def choose(model: mujoco.MjModel, data: mujoco.MjData) -> None:
         model.opt.solver = mujoco.mjtSolver.mjSOL_PGS
         model.opt.tolerance = TOLERANCE
         model.opt.iterations = PGS_ITERATIONS
+    else:
+        use_newton(model.opt)

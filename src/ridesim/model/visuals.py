@@ -317,7 +317,7 @@ def _geom(body, **kw):
 
 def body_point_ids(model) -> np.ndarray:
     """Ids of the body's points in a compiled car: the chassis's direct child bodies (its lumps or
-    FE nodes) but the powertrain's (its rigid body and its mounts' internal states, at the core's origin)."""
+    FE nodes) but the powertrain's rigid body (its mounts' internal states hang on the world)."""
     ch = model.body("chassis").id
     return np.array([b for b in range(model.nbody) if b != ch and model.body_parentid[b] == ch
                      and not powertrain.owns(model.body(b).name)], dtype=int)
