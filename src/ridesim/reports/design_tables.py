@@ -115,11 +115,13 @@ def plot_matrix(path, dm: DesignMatrix, cl: Classification | None = None, domina
         for i in range(n_fr):
             mark = cl.mark(i, j).strip()
             strength = cl.strength[i, j]
-            ax.text(i, j, mark, ha="center", va="center", fontsize=9,
+            # the cells' marks and boxes lie inside the axes: out of tight_layout's measuring (the same
+            # layout; measuring every cell's text was most of a large matrix's figure time)
+            ax.text(i, j, mark, ha="center", va="center", fontsize=9, in_layout=False,
                     fontweight="bold" if strength == "strong" else "normal",
                     color="white" if abs(rel[j, i]) > 0.6 else "black")
             if dm.dps[j] in dom.get(dm.frs[i], ()):
-                ax.add_patch(plt.Rectangle((i - 0.5, j - 0.5), 1, 1, fill=False, lw=2, ec="black"))
+                ax.add_patch(plt.Rectangle((i - 0.5, j - 0.5), 1, 1, fill=False, lw=2, ec="black", in_layout=False))
     ax.set_xticks(range(n_fr), [f.replace(" ", "\n", 1) for f in dm.frs], fontsize=8)
     ax.set_yticks(range(n_dp), dm.dps, fontsize=8)
     ax.xaxis.tick_top()
