@@ -27,7 +27,7 @@ import io
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.integrate import trapezoid
+from numpy import trapezoid  # scipy.integrate.trapezoid's arithmetic, without scipy's import
 
 from ridesim.errors import UserError
 from ridesim.design.performance import DEFAULT_POINTS, index_from_curves, performance_index, study_travel

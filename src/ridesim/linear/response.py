@@ -173,7 +173,7 @@ def iso8608_response(lm: LinearModel, vehicle: Vehicle, road: roads.Iso8608, poi
     y_r = np.einsum("fon,fn->fo", h, g["right"])
     rho = float(road.correlation)
     psd = gd[:, None] * (np.abs(y_l) ** 2 + np.abs(y_r) ** 2 + 2 * rho * np.real(y_l * np.conj(y_r)))
-    from scipy.integrate import trapezoid
+    from numpy import trapezoid  # scipy.integrate.trapezoid's arithmetic, without scipy's import (~0.9 s)
 
     rms = {n: float(np.sqrt(trapezoid(psd[:, i], f))) for i, n in enumerate(names)}
     a_w = {}
