@@ -130,8 +130,8 @@ def internal(spec: mujoco.MjSpec, name: str, armature: float = NODE_ARMATURE_KG,
     compensated (gravcomp): else a Maxwell spring would carry it at rest (1e-10 m at 1e-6 kg),
     and the rate a step fit gives it would move the state that the statics solved. The body hangs
     on the world, not on the car: a scalar state with no mass of its own needs no frame that
-    moves, and off the car's tree its DOF leaves the mass matrix's sparsity (and the step's
-    factorisations) alone (-7 % of the built-in car's step)."""
+    moves, and off the car's tree its DOF leaves the mass matrix's sparsity alone (the built-in
+    car's: 1057 -> 943 entries; its step ~1 % cheaper, paired in one process)."""
     b = spec.worldbody.add_body(name=name, gravcomp=1.0)
     b.explicitinertial = True
     b.mass, b.ipos, b.inertia = NODE_BODY_KG, [0.0, 0.0, 0.0], [NODE_BODY_KG * 1e-3] * 3
