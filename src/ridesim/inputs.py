@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import csv
 import io
+import math
 import os
 import stat
 import tomllib
@@ -112,6 +113,25 @@ def csv_rows(text: str) -> Iterator[tuple[int, list[str]]]:
         fields = [f.strip() for f in fields]
         if any(fields) and not fields[0].startswith("#"):
             yield reader.line_num, fields
+
+
+def number_row(fields: list[str], header, where: str, error: type[UserError]) -> list[float]:
+    """The fields of one CSV data row under ``header`` as finite floats; ``error`` (one line naming
+    ``where``, the file and line, and the column) on a wrong count or a value that is not one."""
+    if len(fields) != len(header):
+        raise error(f"{where}: expected {len(header)} values ({','.join(header)}), found {len(fields)}: "
+                    f"{shorten(','.join(fields))}")
+    out = []
+    for name, text in zip(header, fields):
+        try:
+            value = float(text) if len(text) <= 64 else math.nan  # (no number is written that long)
+        except ValueError:
+            raise error(f"{where}: column {name} expected a number, found {shorten(text)}; each value a "
+                        "finite number") from None
+        if not math.isfinite(value):
+            raise error(f"{where}: column {name} expected a finite number, found {shorten(text)}")
+        out.append(value)
+    return out
 
 
 def parse_toml(text: str, origin: str) -> dict:

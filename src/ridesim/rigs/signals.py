@@ -180,20 +180,7 @@ def read_csv(path: str) -> tuple[np.ndarray, dict[str, np.ndarray]]:
                     raise SignalError(f"{path}:{line_no}: found columns {inputs.shorten(','.join(fields))}; "
                                       f"expected {','.join(CSV_COLUMNS)} (time in s, post displacements in mm)")
                 continue
-            if len(fields) != len(header):
-                raise SignalError(f"{path}:{line_no}: expected {len(header)} values ({','.join(header)}), "
-                                  f"found {len(fields)}")
-            row = []
-            for name, text_ in zip(header, fields):
-                try:
-                    v = float(text_) if len(text_) <= 40 else math.nan
-                except ValueError:
-                    v = math.nan
-                if not math.isfinite(v):
-                    raise SignalError(f"{path}:{line_no}: column {name}: found {inputs.shorten(text_)}, "
-                                      "expected a finite number")
-                row.append(v)
-            rows.append(row)
+            rows.append(inputs.number_row(fields, header, f"{path}:{line_no}", SignalError))
     except inputs.CsvLineError as err:
         raise SignalError(f"{path}:{err.line_num}: not a CSV line ({err.reason}); expected "
                           f"{','.join(CSV_COLUMNS)}") from None

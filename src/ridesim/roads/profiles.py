@@ -359,18 +359,7 @@ class CsvProfile(Road):
 
     @staticmethod
     def _parse_row(path, line_no, header, fields, previous) -> list[float]:
-        if len(fields) != len(header):
-            raise RoadError(f"{path}:{line_no}: expected {len(header)} values ({','.join(header)}), "
-                            f"found {len(fields)}: {','.join(fields)!r}")
-        values = []
-        for name, text in zip(header, fields):
-            try:
-                value = float(text)
-            except ValueError:
-                raise RoadError(f"{path}:{line_no}: column {name} expected a number, found {text!r}") from None
-            if not math.isfinite(value):
-                raise RoadError(f"{path}:{line_no}: column {name} expected a finite number, found {text!r}")
-            values.append(value)
+        values = inputs.number_row(fields, header, f"{path}:{line_no}", RoadError)
         if previous and values[0] <= previous[-1][0]:
             raise RoadError(f"{path}:{line_no}: x_m must be strictly increasing, found {values[0]!r} "
                             f"after {previous[-1][0]!r}")
