@@ -71,3 +71,32 @@ def test_a_step_too_coarse_to_scale_is_shrunk_and_said(own_caches, cli):
     assert r.returncode == 0, r.stderr
     assert "ridesim: note: " in r.stderr and "running at 1.19 ms" in r.stderr, r.stderr
 
+
+
+@pytest.mark.parametrize("path", [None, EXAMPLE], ids=["builtin", "force_elements"])
+def test_the_fit_is_the_cars_whichever_run_makes_it(own_caches, path):
+    """A run fits its bushings on a copy of its own model (no second build): whether that run is
+    the car's first (its model solved in place by the statics) or a later one, on whatever road,
+    speed and textures, the armature is bitwise the one fitted on the car's flat-road model at the
+    design speed, built afresh."""
+    from ridesim.model import builder
+    from ridesim.roads.specs import road_from_spec
+    from ridesim.vehicle import reader as vehicle
+
+    car = vehicle.load(path)
+    step = 0.0008
+    runs = [("bar", 40.0, False), ("iso8608:class=C", 72.0, False), ("bar", 15.0, True), (None, 100.0, False)]
+    fits = []
+    for i, (road, kph, textures) in enumerate(runs):
+        if i == 0:
+            own_caches()  # the first run: no equilibrium yet, its model is the one the statics solved
+        ride._BUSHING_FITS.clear()
+        _, eq = ride._run_model(car, None, road_from_spec(road) if road else None, kph / 3.6, textures, step)
+        fits.append(ride._BUSHING_FITS[(ride._equilibrium_key(car, None), step)])
+    fresh = builder.build(car, eq.preloads)[0].compile()
+    before = fresh.dof_armature.copy(), fresh.tendon_armature.copy()
+    assert bushing_step.fit(fresh, step) is not None
+    want = fresh.dof_armature - before[0], fresh.tendon_armature - before[1]
+    assert want[0].sum() + want[1].sum() > 1.0  # kg (kg m^2): the cars' bushing modes are too fast for 0.8 ms
+    for got in fits:
+        assert np.array_equal(got[0], want[0]) and np.array_equal(got[1], want[1])

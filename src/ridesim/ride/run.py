@@ -7,6 +7,7 @@ the chassis holds the speed. The step loop is ``mujoco.rollout`` (no Python call
 """
 from __future__ import annotations
 
+import copy
 import dataclasses
 import hashlib
 from dataclasses import dataclass
@@ -187,7 +188,7 @@ def _run_model(vehicle: Vehicle, reference: Vehicle | None, road, speed_mps: flo
         warm = equilibrium(reference) if reference is not None else None
         model, eq = statics.solved_model(vehicle, warm, road=road, speed_mps=speed_mps, textures=textures)
         _EQUILIBRIA[key] = eq
-    _fit_bushings(model, vehicle, eq, key, step_s)
+    _fit_bushings(model, vehicle, key, step_s)
     if vehicle.powertrain is not None:  # its mounts' internal states fit to the step (no weight: at rest as solved)
         bushing_step.add_armature(model, powertrain.fit_step(model, vehicle.powertrain, step_s, vehicle.origin),
                                   np.zeros(model.ntendon))
@@ -206,16 +207,18 @@ def _bushing_step(spec: RunSpec, vehicle: Vehicle) -> RunSpec:
     return dataclasses.replace(spec, timestep_s=largest)
 
 
-def _fit_bushings(model: mujoco.MjModel, vehicle: Vehicle, eq: statics.Equilibrium, key: str,
-                  step_s: float) -> None:
-    """The bushing armature for ``step_s``: bushing_step.fit on the car's flat-road model at the
-    design speed and its design state (so the same whatever the run's road and speed, and
-    however the equilibrium was found), once per car and step, added to ``model``; said
-    (ridesim.notes) once per process and step."""
+def _fit_bushings(model: mujoco.MjModel, vehicle: Vehicle, key: str, step_s: float) -> None:
+    """The bushing armature for ``step_s``: bushing_step.fit on a copy of the run's own model
+    ``model`` (as built, no armature added yet) at its design state, once per car and step, added
+    to ``model``; said (ridesim.notes) once per process and step. What the fit reads, the mass and
+    the stiffness at rest, is bitwise the same whatever the run's road, speed and textures (road
+    features and textures are visual; the speed sets the slip dampers, which do nothing at rest),
+    so the fit is the car's whichever run makes it (tests/test_bushing_step.py), without a second
+    build and compile (~75 ms of a run's start-up)."""
     if not any(vehicle.axle(a).bushings for a in ("front", "rear")):
         return
-    if (key, step_s) not in _BUSHING_FITS:  # a compile and ~30 ms: once per car and step
-        base = builder.build(vehicle, eq.preloads)[0].compile()
+    if (key, step_s) not in _BUSHING_FITS:  # ~30 ms: once per car and step
+        base = copy.copy(model)
         before = (base.dof_armature.copy(), base.tendon_armature.copy())
         fit = bushing_step.fit(base, step_s)
         _BUSHING_FITS[(key, step_s)] = (base.dof_armature - before[0], base.tendon_armature - before[1])
