@@ -71,3 +71,15 @@ def test_the_linear_model_linearises_through_newton_and_leaves_the_run_as_it_was
     lm_newton = linear.linearise(ride.PreparedRun(**{**prep.__dict__, "model": newton}))
     for m in ("A", "B", "C", "D"):
         assert np.array_equal(getattr(lm, m), getattr(lm_newton, m)), m
+
+
+def test_a_run_steps_as_one_island_and_islands_move_no_result():
+    """solver.choose turns MuJoCo's island discovery off (the car's constraints are one tree); the
+    same run stepped with it on gives the same record (the built-in car: bitwise, measured)."""
+    prep = ride.prepare(vehicle.load(None), ride.RunSpec(duration_s=0.6))
+    assert prep.model.opt.disableflags & int(mujoco.mjtDisableBit.mjDSBL_ISLAND)
+    islands = copy.copy(prep.model)
+    islands.opt.disableflags &= ~int(mujoco.mjtDisableBit.mjDSBL_ISLAND)
+    a = ride.execute(prep)
+    b = ride.execute(ride.PreparedRun(**{**prep.__dict__, "model": islands}))
+    assert np.all(np.isfinite(a)) and np.max(np.abs(a - b)) / np.max(np.abs(a)) < AGREE

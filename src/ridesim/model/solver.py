@@ -15,6 +15,13 @@ double precision) within PGS_ITERATIONS, matches Newton's record of the built-in
 to 7e-11 of the record's largest value (a tyre load; 6e-8 of the smallest sensor's own peak), its
 mean RMSI to 1e-10: the choice moves no result. Statics and the linear model use Newton (the
 builder's setting); only the stepping switches.
+
+A run also steps without MuJoCo's island discovery (mjDSBL_ISLAND): a car's constraint rows all
+lie in its one kinematic tree, so the islands found every step are that tree and the
+unconstrained internal states, and the solve over all DOFs at once is the same problem.
+Measured paired in one process (alternated rollouts, median of 9 ratios): the built-in car 0.976x
+a step, its record bitwise the same; the tests' FE frame car (Newton, 46 rows) 0.944x, its record
+within 1.5e-12 of the largest value.
 """
 from __future__ import annotations
 
@@ -39,7 +46,9 @@ def uses_pgs(nv: int, nefc: int) -> bool:
 
 
 def choose(model: mujoco.MjModel, data: mujoco.MjData) -> None:
-    """Set ``model``'s solver for stepping from its rows at ``data``'s state (after mj_forward)."""
+    """Set ``model``'s solver for stepping from its rows at ``data``'s state (after mj_forward),
+    and step it as one island."""
+    model.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_ISLAND)
     if uses_pgs(model.nv, int(data.nefc)):
         model.opt.solver = mujoco.mjtSolver.mjSOL_PGS
         model.opt.tolerance = TOLERANCE
