@@ -72,7 +72,6 @@ def test_a_step_too_coarse_to_scale_is_shrunk_and_said(own_caches, cli):
     assert "ridesim: note: " in r.stderr and "running at 1.19 ms" in r.stderr, r.stderr
 
 
-
 @pytest.mark.parametrize("path", [None, EXAMPLE], ids=["builtin", "force_elements"])
 def test_the_fit_is_the_cars_whichever_run_makes_it(own_caches, path):
     """A run fits its bushings on a copy of its own model (no second build): whether that run is
