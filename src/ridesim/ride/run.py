@@ -209,8 +209,9 @@ def _bushing_step(spec: RunSpec, vehicle: Vehicle) -> RunSpec:
 
 def _fit_bushings(model: mujoco.MjModel, vehicle: Vehicle, key: str, step_s: float) -> None:
     """The bushing armature for ``step_s``: bushing_step.fit on a copy of the run's own model
-    ``model`` (as built or as the statics solved it, before this run's armature) at its design state, once per car and step, added
-    to ``model``; said (ridesim.notes) once per process and step. What the fit reads, the mass and
+    ``model`` (as built or as the statics solved it, before this run's armature) at its design
+    state, once per car and step, added to ``model``; said (ridesim.notes) once per process and
+    step. What the fit reads, the mass and
     the stiffness at rest, is bitwise the same whatever the run's road, speed and textures (road
     features and textures are visual; the speed sets the slip dampers, which do nothing at rest),
     so the fit is the car's whichever run makes it (tests/test_bushing_step.py), without a second
