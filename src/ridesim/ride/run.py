@@ -211,11 +211,10 @@ def _fit_bushings(model: mujoco.MjModel, vehicle: Vehicle, key: str, step_s: flo
     """The bushing armature for ``step_s``: bushing_step.fit on a copy of the run's own model
     ``model`` (as built or as the statics solved it, before this run's armature) at its design
     state, once per car and step, added to ``model``; said (ridesim.notes) once per process and
-    step. What the fit reads, the mass and
-    the stiffness at rest, is bitwise the same whatever the run's road, speed and textures (road
-    features and textures are visual; the speed sets the slip dampers, which do nothing at rest),
-    so the fit is the car's whichever run makes it (tests/test_bushing_step.py), without a second
-    build and compile (~75 ms of a run's start-up)."""
+    step. What the fit reads, the mass and the stiffness at rest, is bitwise the same whatever the
+    run's road, speed and textures (road features and textures are visual; the speed sets the slip
+    dampers, which do nothing at rest), so the fit is the car's whichever run makes it
+    (tests/test_bushing_step.py), without a second build and compile (~75 ms of start-up)."""
     if not any(vehicle.axle(a).bushings for a in ("front", "rear")):
         return
     if (key, step_s) not in _BUSHING_FITS:  # ~30 ms: once per car and step
