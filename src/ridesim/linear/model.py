@@ -167,7 +167,8 @@ def linearise(prep: ride.PreparedRun, eps: float = FD_EPS) -> LinearModel:
     """Linearise a prepared run at its start, with the tyres' inputs at their flat-road values (and
     the rigid rings' road frames level, at their start positions: their tilts as inputs). Through
     Newton's solve (model.solver.use_newton), as the statics are, on a copy of the run's model (which
-    may step with PGS: it is left as it was)."""
+    may step with PGS: it is left as it was); the copy keeps the run's one island (solver.choose:
+    A within 1e-14 of islands on, B, C, D bitwise, on the built-in car)."""
     model = copy.copy(prep.model)
     solver.use_newton(model.opt)
     data = mujoco.MjData(model)

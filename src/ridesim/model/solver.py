@@ -14,14 +14,15 @@ Both solve the same convex problem; PGS, stopped at TOLERANCE (no further improv
 double precision) within PGS_ITERATIONS, matches Newton's record of the built-in car's bar run
 to 7e-11 of the record's largest value (a tyre load; 6e-8 of the smallest sensor's own peak), its
 mean RMSI to 1e-10: the choice moves no result. Statics and the linear model use Newton (the
-builder's setting); only the stepping switches.
+builder's setting); only the stepping switches solver.
 
 A run also steps without MuJoCo's island discovery (mjDSBL_ISLAND): a car's constraint rows all
 lie in its one kinematic tree, so the islands found every step are that tree and the
 unconstrained internal states, and the solve over all DOFs at once is the same problem.
 Measured paired in one process (alternated rollouts, median of 9 ratios): the built-in car 0.976x
 a step, its record bitwise the same; the tests' FE frame car (Newton, 46 rows) 0.944x, its record
-within 1.5e-12 of the largest value.
+within 1.5e-12 of the largest value. The linear model, made on a copy of a prepared run's model,
+keeps it (its A moves by 1e-14); the statics keep the builder's setting, islands on.
 """
 from __future__ import annotations
 
