@@ -78,14 +78,17 @@ with open(out_json, "w") as fh:
 """
 
 
-def one_run(src: str, argv: list[str], bytecode: bool = False) -> dict[str, dict[str, float]]:
+def one_run(src: str, argv: list[str], pycache: str | None = None) -> dict[str, dict[str, float]]:
     """One fresh-process run of ``ridesim simulate`` from ``src``: its phases (s), wall and CPU
-    (the CPU figures are what a loaded machine moves least; "total" CPU: the whole process's)."""
+    (the CPU figures are what a loaded machine moves least; "total" CPU: the whole process's).
+    ``pycache``: a folder for the compiled modules (PYTHONPYCACHEPREFIX: nothing written into the
+    source tree); None: ridesim's modules compiled from source, as an editable install runs them."""
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "phases.json"
         env = dict(os.environ, PYTHONPATH=str(src))
-        if bytecode:  # as an installed package runs: modules from their cached .pyc
+        if pycache is not None:  # as an installed package runs: modules from their cached .pyc
             env.pop("PYTHONDONTWRITEBYTECODE", None)
+            env["PYTHONPYCACHEPREFIX"] = pycache
         else:
             env["PYTHONDONTWRITEBYTECODE"] = "1"
         cmd = [sys.executable, "-c", CHILD, json.dumps(WRAPPED), str(out), "simulate", *argv,
@@ -121,20 +124,22 @@ def main() -> None:
     ap.add_argument("--vehicle", help="a vehicle file (default: the built-in car)")
     ap.add_argument("--json-out", default="phases.json")
     ap.add_argument("--bytecode", action="store_true",
-                    help="let Python cache compiled modules (__pycache__, as an installed package has them; a first "
-                    "run per tree writes them, not timed); default: compiled from source each run "
-                    "(PYTHONDONTWRITEBYTECODE=1)")
+                    help="let Python cache compiled modules, as an installed package has them (in a temporary "
+                    "folder per tree, PYTHONPYCACHEPREFIX, not the tree; a first run per tree writes them, not "
+                    "timed); default: compiled from source each run (PYTHONDONTWRITEBYTECODE=1)")
     args = ap.parse_args()
     trees = dict(t.split("=", 1) for t in (args.tree or [f"this={ROOT / 'src'}"]))
     argv = ["--duration", f"{args.duration:g}", "--json"] + (["--vehicle", args.vehicle] if args.vehicle else [])
     runs: dict[str, list[dict]] = {name: [] for name in trees}
-    if args.bytecode:
-        for src in trees.values():
-            one_run(src, argv, True)
-    for i in range(args.repeats):
-        for name, src in trees.items():  # alternated, so that the machine's load falls on each alike
-            print(f"{name} {i + 1}/{args.repeats} ...", file=sys.stderr, flush=True)
-            runs[name].append(one_run(src, argv, args.bytecode))
+    with tempfile.TemporaryDirectory() as caches:
+        pycache = {name: str(Path(caches) / name) if args.bytecode else None for name in trees}
+        if args.bytecode:
+            for name, src in trees.items():
+                one_run(src, argv, pycache[name])
+        for i in range(args.repeats):
+            for name, src in trees.items():  # alternated, so that the machine's load falls on each alike
+                print(f"{name} {i + 1}/{args.repeats} ...", file=sys.stderr, flush=True)
+                runs[name].append(one_run(src, argv, pycache[name]))
     med = {name: {kind: {p: statistics.median(r[kind][p] for r in rs) for p in PHASES} for kind in ("wall", "cpu")}
            for name, rs in runs.items()}
     names = list(trees)
