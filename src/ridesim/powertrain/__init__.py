@@ -20,8 +20,8 @@ from ridesim.registry import Registry
 
 __all__ = ["MOUNTS", "Mount", "MountModel", "Powertrain", "build", "fit_step", "modes", "owns", "read", "sweep"]
 
-#: Mount model name -> its model.
 MAX_MODE_W_DT = 1.0  # the powertrain's fastest mode on its mounts against the run's step
+#: Mount model name -> its model.
 MOUNTS: Registry[MountModel] = Registry.of_modules("mount model", __name__, ("rubber", "hydro"), "MODEL")
 
 
