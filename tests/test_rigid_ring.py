@@ -237,7 +237,6 @@ def test_tyre_command_json_and_outputs(cli, tmp_path):
     assert by_name["vertical"]["model_hz"] == pytest.approx(structural["FREQ_LONG"], rel=0.01)
 
 
-
 @pytest.mark.parametrize("args, expect", [
     (("--timestep", "0"), "--timestep: found 0.0, expected a number in 1e-05..0.005 s"),
     (("--timestep", "1e-5", "--duration", "100"), "10000000 steps; expected at most 600000"),

@@ -464,8 +464,6 @@ def test_road_file_is_read_once_and_its_keys_are_parameters(tmp_path, builtin):
                                               for h in (10.0, 30.0)]
 
 
-
-
 def test_an_edited_road_file_gets_a_new_store_key(tmp_path, builtin):
     """A csv/crg road's key carries the file's contents: edit the file and the run is not reused."""
     path = tmp_path / "road.csv"
